@@ -1,0 +1,46 @@
+# Two commands do all the set-up:  make book   and   make test
+# (make lab opens the notebooks in JupyterLab; make bench runs the benchmarks.)
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+JOBS   ?= 2
+
+.PHONY: book test lab bench lint clean setup vendor
+
+setup: $(STAMP) book/_vendor/static/.installed-from-lock
+
+$(STAMP): requirements.txt pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.txt
+	@touch $(STAMP)
+
+book/_vendor/static/.installed-from-lock: book/_vendor/package-lock.json book/vendor.py
+	$(BIN)/python book/vendor.py
+
+vendor: book/_vendor/static/.installed-from-lock
+
+# Build the HTML book into _build/html, executing every notebook; any failing
+# cell or Sphinx warning fails the build.
+book: setup
+	$(BIN)/jupyter-book build . --builder html -W --keep-going
+	@echo "Open _build/html/index.html in a browser."
+
+# Every test: library, doctests, ruff, nbval over every notebook, and the
+# browser checks of the freshly built book.
+test: book
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadfile --nbval-lax chapters tests rotorlib
+
+lab: setup
+	$(BIN)/python -m pip install --quiet -r requirements-lab.txt
+	$(BIN)/jupyter lab chapters
+
+bench: setup
+	$(BIN)/python benchmarks/run.py
+
+lint: setup
+	$(BIN)/ruff check .
+
+clean:
+	rm -rf _build book/_vendor/static book/_vendor/node_modules

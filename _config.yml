@@ -1,0 +1,53 @@
+# Jupyter Book 1 configuration (jupyter-book==1.0.4.post1; 2.x ignores this file).
+title: "The Rotating Beam Problem: a Python companion"
+author: the rotorlib contributors
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, .venv, "**/.ipynb_checkpoints", book/_vendor, "**/node_modules", README.md, .pytest_cache, tests, benchmarks]
+
+execute:
+  execute_notebooks: force   # cache mode does not notice library changes
+  timeout: 120
+  allow_errors: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions: [amsmath, dollarmath, colon_fence, deflist, substitution]
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  home_page_in_navbar: true
+  extra_footer: "Companion to R. Ganguli &amp; V. Panchore, <i>The Rotating Beam Problem in Helicopter Dynamics</i>, Springer, 2016."
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  thebe: false
+
+latex:
+  latex_documents:
+    targetname: rotating-beam-companion.tex
+
+sphinx:
+  local_extensions:
+    companion: book/_ext
+  config:
+    # Offline pages: MathJax and the widget manager are served from the book
+    # itself (fetched by `python book/vendor.py`), not from CDNs.
+    html_static_path: [book/_vendor/static]
+    mathjax_path: mathjax/tex-chtml.js
+    nb_ipywidgets_js: {}   # the vendored manager is added by book/_ext/companion.py
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    html_theme_options:
+      use_download_button: true
+      show_toc_level: 2
+      navigation_with_keys: false
+    nb_merge_streams: true
+    suppress_warnings: []

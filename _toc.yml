@@ -1,0 +1,15 @@
+format: jb-book
+root: book/intro
+parts:
+  - caption: Getting started
+    chapters:
+      - file: book/how-to-use
+      - file: book/notation
+  - caption: "Chapter 1: Introduction"
+    numbered: true
+    chapters:
+      - file: chapters/ch01_vibration/01_sdof_free
+      - file: chapters/ch01_vibration/02_sdof_forced
+  - caption: Back matter
+    chapters:
+      - file: book/bibliography

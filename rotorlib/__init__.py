@@ -1,0 +1,39 @@
+"""rotorlib: the computations of *The Rotating Beam Problem in Helicopter Dynamics*.
+
+A companion library to Ganguli & Panchore (Springer, 2016). Submodules are
+imported lazily, so ``import rotorlib as rl`` is fast and pulls in neither
+matplotlib nor ipywidgets; ``rl.vibration`` (and the others) load on first use.
+
+Submodules
+----------
+vibration
+    Single-degree-of-freedom free and forced responses, amplification factor
+    and phase (book Sections 1.1-1.4).
+results
+    Small frozen dataclasses returned by the solvers.
+plotting
+    Every matplotlib call of the package; functions take ``ax=None`` and
+    return the Axes.
+widgets
+    ipywidgets explorers: live sliders in a kernel, pre-rendered scrubbers
+    that keep working in the static HTML book.
+"""
+
+from importlib import import_module
+
+__version__ = "0.1.0"
+
+_SUBMODULES = ("plotting", "results", "vibration", "widgets")
+__all__ = [*_SUBMODULES, "__version__"]
+
+
+def __getattr__(name):
+    if name in _SUBMODULES:
+        module = import_module(f"{__name__}.{name}")
+        globals()[name] = module
+        return module
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(__all__)

@@ -1,0 +1,97 @@
+"""Argument checks that fail at the door, naming the argument.
+
+Every public function of rotorlib validates its inputs with these helpers so
+that a mistyped argument gets a message such as
+``"damping_ratio must be non-negative, got -0.1"`` instead of a NaN or a
+traceback from deep inside numpy.
+"""
+
+from numbers import Real
+
+import numpy as np
+
+__all__ = [
+    "as_float_array",
+    "broadcast",
+    "finite_scalar",
+    "nonnegative",
+    "positive",
+]
+
+
+def _describe(value):
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def as_float_array(value, name):
+    """Return ``value`` as a float ndarray whose entries are all finite.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not real-numeric (strings, complex numbers, None, ...).
+    ValueError
+        If any entry is NaN or infinite.
+    """
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}")
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as exc:  # ragged nested lists
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}") from exc
+    if array.dtype == bool or not (np.issubdtype(array.dtype, np.integer) or np.issubdtype(array.dtype, np.floating)):
+        raise TypeError(
+            f"{name} must be a real number or an array of real numbers, got {_describe(value)} (dtype {array.dtype})"
+        )
+    array = array.astype(float)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (no NaN or infinity), got {_describe(value)}")
+    return array
+
+
+def finite_scalar(value, name):
+    """Return ``value`` as a finite Python float; reject arrays and non-numbers."""
+    if isinstance(value, bool) or not isinstance(value, (Real, np.integer, np.floating)):
+        if isinstance(value, np.ndarray) and value.ndim == 0 and not isinstance(value.item(), bool):
+            value = value.item()
+        else:
+            raise TypeError(f"{name} must be a real scalar, got {_describe(value)}")
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be finite (no NaN or infinity), got {value!r}")
+    return value
+
+
+def positive(value, name):
+    """Finite scalar or array with every entry > 0."""
+    array = _scalar_or_array(value, name)
+    if np.any(np.asarray(array) <= 0):
+        raise ValueError(f"{name} must be positive, got {_describe(value)}")
+    return array
+
+
+def nonnegative(value, name):
+    """Finite scalar or array with every entry >= 0."""
+    array = _scalar_or_array(value, name)
+    if np.any(np.asarray(array) < 0):
+        raise ValueError(f"{name} must be non-negative, got {_describe(value)}")
+    return array
+
+
+def _scalar_or_array(value, name):
+    if np.ndim(value) == 0 and not isinstance(value, (str, bytes)) and value is not None:
+        return finite_scalar(value, name)
+    return as_float_array(value, name)
+
+
+def broadcast(**arrays):
+    """Broadcast the keyword arrays together; a shape clash names them all.
+
+    Returns the broadcast arrays in keyword order.
+    """
+    try:
+        return np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in arrays.items())
+        raise ValueError(f"shapes do not broadcast together: {shapes}") from None

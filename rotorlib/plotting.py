@@ -1,0 +1,179 @@
+"""Every matplotlib call of rotorlib.
+
+Functions take ``ax=None`` (or ``axes``/``fig``) and return what they drew on,
+so notebook cells stay one line and figures can be composed. matplotlib is
+imported here only, and only when a plot is asked for.
+"""
+
+import numpy as np
+
+__all__ = [
+    "forced_vibration_explorer",
+    "free_vibration_explorer",
+    "frequency_response",
+    "style",
+    "time_response",
+]
+
+#: rcParams for plots that read well on a projector and in the HTML book.
+STYLE = {
+    "figure.figsize": (7.0, 4.0),
+    "figure.dpi": 100,
+    "savefig.dpi": 100,
+    "font.size": 11,
+    "axes.grid": True,
+    "grid.alpha": 0.35,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "lines.linewidth": 1.8,
+    "legend.frameon": False,
+}
+
+
+def style():
+    """Apply the companion's plotting style (:data:`STYLE`) to matplotlib."""
+    import matplotlib as mpl
+
+    mpl.rcParams.update(STYLE)
+
+
+def _axes(ax):
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots()
+    return ax
+
+
+def time_response(t, responses, *, ax=None, xlabel="time t [s]", ylabel="displacement x", title=None):
+    """Plot one or more time histories.
+
+    Parameters
+    ----------
+    t : array_like, shape (n,)
+    responses : dict of label -> array_like (n,), or one array
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    ax = _axes(ax)
+    if not isinstance(responses, dict):
+        responses = {None: responses}
+    for label, x in responses.items():
+        ax.plot(t, x, label=label)
+    ax.axhline(0.0, color="0.4", lw=0.8)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    if any(label is not None for label in responses):
+        ax.legend()
+    return ax
+
+
+def frequency_response(result, *, axes=None, phase=True):
+    """Draw D(β) for each damping ratio (Fig. 1.7) and, if ``phase``, φ(β) in degrees.
+
+    Parameters
+    ----------
+    result : rotorlib.results.FrequencyResponse
+    axes : Axes or pair of Axes, optional
+    phase : bool
+
+    Returns
+    -------
+    Axes, or (Axes, Axes) when ``phase`` is true
+    """
+    if axes is None:
+        import matplotlib.pyplot as plt
+
+        if phase:
+            _, axes = plt.subplots(2, 1, sharex=True, figsize=(7.0, 6.0))
+        else:
+            _, axes = plt.subplots()
+    ax_d, ax_p = (axes[0], axes[1]) if phase else (axes, None)
+    beta = result.frequency_ratio
+    for zeta, d, phi in zip(result.damping_ratio, result.amplification, result.phase, strict=False):
+        (line,) = ax_d.plot(beta, d, label=f"ζ = {zeta:g}")
+        if ax_p is not None:
+            ax_p.plot(beta, np.degrees(phi), color=line.get_color())
+    finite = result.amplification[np.isfinite(result.amplification)]
+    ax_d.set_ylim(0.0, min(float(finite.max()) * 1.05, 6.0))
+    ax_d.set_ylabel("amplification factor D")
+    ax_d.legend(ncol=2, fontsize="small")
+    if ax_p is None:
+        ax_d.set_xlabel("frequency ratio β = ω/ω$_n$")
+        return ax_d
+    ax_p.set_ylabel("phase φ [deg]")
+    ax_p.set_yticks([0, 45, 90, 135, 180])
+    ax_p.set_xlabel("frequency ratio β = ω/ω$_n$")
+    return ax_d, ax_p
+
+
+def free_vibration_explorer(fig, *, damping_ratio, natural_frequency=2 * np.pi, x0=1.0, v0=0.0, duration=3.0):
+    """One frame of the free-vibration explorer: x(t) and its decay envelope.
+
+    Draws into the matplotlib Figure ``fig`` (used by the live sliders and the
+    pre-rendered scrubbers of :mod:`rotorlib.widgets`) and returns its Axes.
+    """
+    from .vibration import damping_regime, free_response
+
+    ax = fig.add_subplot()
+    t = np.linspace(0.0, duration, 600)
+    x = free_response(t, natural_frequency=natural_frequency, damping_ratio=damping_ratio, x0=x0, v0=v0)
+    ax.plot(t, x, label="x(t)")
+    if 0 < damping_ratio < 1:
+        amp = np.hypot(x0, (v0 + damping_ratio * natural_frequency * x0)
+                       / (natural_frequency * np.sqrt(1 - damping_ratio**2)))
+        env = amp * np.exp(-damping_ratio * natural_frequency * t)
+        ax.plot(t, env, "--", color="0.5", lw=1, label="envelope $\\pm Ae^{-\\zeta\\omega_n t}$")
+        ax.plot(t, -env, "--", color="0.5", lw=1)
+    ax.axhline(0.0, color="0.4", lw=0.8)
+    ax.set_ylim(-1.1 * max(abs(x0), 1e-12) - 0.2 * abs(v0), 1.1 * max(abs(x0), 1e-12) + 0.2 * abs(v0))
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("x")
+    ax.set_title(f"ζ = {damping_ratio:.2f}: {damping_regime(damping_ratio)}")
+    ax.legend(loc="upper right", fontsize="small")
+    return ax
+
+
+def forced_vibration_explorer(fig, *, damping_ratio, frequency_ratio, beta_max=3.0, periods=12):
+    """One frame of the forced-vibration explorer.
+
+    Left: D(β) for the chosen ζ with the operating point marked. Right: the
+    response from rest to a unit static deflection, x_s sin ωt with x_s = 1,
+    against the steady-state amplitude ±D. Returns the two Axes.
+    """
+    from .vibration import amplification_factor, forced_response, phase_angle
+
+    ax_d, ax_t = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.4]})
+    beta = np.linspace(0.0, beta_max, 601)
+    d_curve = amplification_factor(beta, damping_ratio)
+    d_here = float(amplification_factor(frequency_ratio, damping_ratio))
+    phi_here = float(phase_angle(frequency_ratio, damping_ratio))
+    ax_d.plot(beta, d_curve)
+    ax_d.plot([frequency_ratio], [min(d_here, 9.5)], "o", color="C3")
+    ax_d.set_ylim(0.0, 10.0)
+    ax_d.set_xlabel("β = ω/ω$_n$")
+    ax_d.set_ylabel("D")
+    ax_d.set_title(f"D = {d_here:.3g},  φ = {np.degrees(phi_here):.0f}°", fontsize="medium")
+
+    wn = 2 * np.pi
+    t_end = periods * 2 * np.pi / wn
+    t = np.linspace(0.0, t_end, 1500)
+    x = forced_response(t, natural_frequency=wn, stiffness=1.0, force_amplitude=1.0,
+                        forcing_frequency=frequency_ratio * wn, damping_ratio=damping_ratio)
+    ax_t.plot(t, x, label="x(t) from rest")
+    if np.isfinite(d_here):
+        ax_t.axhline(d_here, ls="--", color="C3", lw=1, label="steady amplitude ±D")
+        ax_t.axhline(-d_here, ls="--", color="C3", lw=1)
+    lim = max(1.2 * float(np.max(np.abs(x))), 1.5)
+    ax_t.set_ylim(-lim, lim)
+    ax_t.set_xlabel("time t [periods of ω$_n$]")
+    ax_t.set_ylabel("x / x$_s$")
+    ax_t.set_title(f"ζ = {damping_ratio:.2f}, β = {frequency_ratio:.2f}", fontsize="medium")
+    ax_t.legend(loc="upper left", fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.22)  # cheaper than tight_layout
+    return ax_d, ax_t
