@@ -187,7 +187,7 @@ def forced_response(
     >>> x = forced_response([0.0, 0.5], natural_frequency=1.0, stiffness=1.0,
     ...                     force_amplitude=1.0, forcing_frequency=1.0)
     >>> round(float(x[1]), 6)   # resonance: (sin t - t cos t)/2
-    0.020303
+    0.020317
     """
     t = _times(t)
     wn = _v.positive(_v.finite_scalar(natural_frequency, "natural_frequency"), "natural_frequency")
