@@ -12,7 +12,7 @@ import numpy as np
 
 __all__ = [
     "as_float_array",
-    "broadcast",
+    "broadcast_shape",
     "finite_scalar",
     "nonnegative",
     "positive",
@@ -44,8 +44,8 @@ def as_float_array(value, name):
         raise TypeError(
             f"{name} must be a real number or an array of real numbers, got {_describe(value)} (dtype {array.dtype})"
         )
-    array = array.astype(float)
-    if not np.all(np.isfinite(array)):
+    array = array.astype(float, copy=False)
+    if not np.isfinite(array).all():
         raise ValueError(f"{name} must be finite (no NaN or infinity), got {_describe(value)}")
     return array
 
@@ -85,13 +85,10 @@ def _scalar_or_array(value, name):
     return as_float_array(value, name)
 
 
-def broadcast(**arrays):
-    """Broadcast the keyword arrays together; a shape clash names them all.
-
-    Returns the broadcast arrays in keyword order.
-    """
+def broadcast_shape(**arrays):
+    """Shape the keyword arrays broadcast to; a shape clash names them all."""
     try:
-        return np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in arrays.values()))
+        return np.broadcast_shapes(*(np.shape(a) for a in arrays.values()))
     except ValueError:
         shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in arrays.items())
         raise ValueError(f"shapes do not broadcast together: {shapes}") from None

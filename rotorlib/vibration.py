@@ -217,7 +217,8 @@ def forced_response(
 def _ratios(frequency_ratio, damping_ratio):
     beta = _v.nonnegative(_v.as_float_array(frequency_ratio, "frequency_ratio"), "frequency_ratio")
     zeta = _v.nonnegative(_v.as_float_array(damping_ratio, "damping_ratio"), "damping_ratio")
-    return _v.broadcast(frequency_ratio=beta, damping_ratio=zeta)
+    _v.broadcast_shape(frequency_ratio=beta, damping_ratio=zeta)  # fail early, naming both
+    return beta, zeta
 
 
 def _scalar_if_0d(array):
@@ -255,9 +256,11 @@ def amplification_factor(frequency_ratio, damping_ratio):
     5.0
     """
     beta, zeta = _ratios(frequency_ratio, damping_ratio)
-    den = (1.0 - beta * beta) ** 2 + (2.0 * zeta * beta) ** 2
+    # (1 - beta^2)^2 + (2 zeta beta)^2 with as few temporaries as possible
+    den = np.array(np.square(1.0 - np.square(beta)) + np.square(2.0 * zeta * beta), copy=None, ndmin=0)
+    np.sqrt(den, out=den)
     with np.errstate(divide="ignore"):
-        return _scalar_if_0d(1.0 / np.sqrt(den))
+        return _scalar_if_0d(np.divide(1.0, den, out=den))
 
 
 def phase_angle(frequency_ratio, damping_ratio):
