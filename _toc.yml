@@ -6,7 +6,6 @@ parts:
       - file: book/how-to-use
       - file: book/notation
   - caption: "Chapter 1: Introduction"
-    numbered: true
     chapters:
       - file: chapters/ch01_vibration/01_sdof_free
       - file: chapters/ch01_vibration/02_sdof_forced

@@ -136,6 +136,7 @@ def free_vibration_explorer(fig, *, damping_ratio, natural_frequency=2 * np.pi, 
     ax.set_ylabel("x")
     ax.set_title(f"ζ = {damping_ratio:.2f}: {damping_regime(damping_ratio)}")
     ax.legend(loc="upper right", fontsize="small")
+    fig.subplots_adjust(left=0.1, right=0.97, bottom=0.16, top=0.9)
     return ax
 
 
@@ -170,10 +171,10 @@ def forced_vibration_explorer(fig, *, damping_ratio, frequency_ratio, beta_max=3
         ax_t.axhline(d_here, ls="--", color="C3", lw=1, label="steady amplitude ±D")
         ax_t.axhline(-d_here, ls="--", color="C3", lw=1)
     lim = max(1.2 * float(np.max(np.abs(x))), 1.5)
-    ax_t.set_ylim(-lim, lim)
+    ax_t.set_ylim(-lim, 1.45 * lim)  # headroom for the legend
     ax_t.set_xlabel("time t [periods of ω$_n$]")
     ax_t.set_ylabel("x / x$_s$")
     ax_t.set_title(f"ζ = {damping_ratio:.2f}, β = {frequency_ratio:.2f}", fontsize="medium")
-    ax_t.legend(loc="upper left", fontsize="small")
+    ax_t.legend(loc="upper left", ncol=2, fontsize="small")
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.22)  # cheaper than tight_layout
     return ax_d, ax_t
