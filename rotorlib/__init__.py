@@ -7,8 +7,11 @@ matplotlib nor ipywidgets; ``rl.vibration`` (and the others) load on first use.
 Submodules
 ----------
 vibration
-    Single-degree-of-freedom free and forced responses, amplification factor
-    and phase (book Sections 1.1-1.4).
+    Free and forced responses of one and several degrees of freedom, modal
+    analysis, the pendulum (book Sections 1.1-1.5, 1.7-1.9).
+beams
+    Analytical Euler-Bernoulli beam roots, frequencies and mode shapes
+    (Section 1.6).
 results
     Small frozen dataclasses returned by the solvers.
 plotting
@@ -23,7 +26,7 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("plotting", "results", "vibration", "widgets")
+_SUBMODULES = ("beams", "plotting", "results", "vibration", "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 
 

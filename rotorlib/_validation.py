@@ -16,6 +16,8 @@ __all__ = [
     "finite_scalar",
     "nonnegative",
     "positive",
+    "positive_int",
+    "symmetric_matrix",
 ]
 
 
@@ -92,3 +94,32 @@ def broadcast_shape(**arrays):
     except ValueError:
         shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in arrays.items())
         raise ValueError(f"shapes do not broadcast together: {shapes}") from None
+
+
+def positive_int(value, name):
+    """A positive Python int; bools and floats are refused."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise ValueError(f"{name} must be a positive integer, got {_describe(value)}")
+    return int(value)
+
+
+def symmetric_matrix(value, name, *, definite="positive"):
+    """A square, symmetric, finite float matrix, optionally (semi-)definite.
+
+    ``definite`` is ``"positive"`` (all eigenvalues > 0), ``"semi"`` (>= 0,
+    up to round-off) or ``None`` (no check).
+    """
+    a = as_float_array(value, name)
+    if a.ndim != 2 or a.shape[0] != a.shape[1] or a.shape[0] == 0:
+        raise ValueError(f"{name} must be a non-empty square matrix, got shape {a.shape}")
+    scale = float(np.max(np.abs(a))) or 1.0
+    asym = float(np.max(np.abs(a - a.T)))
+    if asym > 1e-12 * scale:
+        raise ValueError(f"{name} must be symmetric (largest |{name}[i,j] - {name}[j,i]| is {asym:.3g})")
+    if definite is not None:
+        low = float(np.linalg.eigvalsh(a)[0])
+        if definite == "positive" and low <= 1e-14 * scale:
+            raise ValueError(f"{name} must be positive definite (smallest eigenvalue {low:.3g})")
+        if definite == "semi" and low < -1e-12 * scale:
+            raise ValueError(f"{name} must be positive semi-definite (smallest eigenvalue {low:.3g})")
+    return a

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["FrequencyResponse"]
+__all__ = ["FrequencyResponse", "ModalAnalysis"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,3 +46,38 @@ class FrequencyResponse:
         from . import plotting
 
         return plotting.frequency_response(self, axes=axes, phase=phase)
+
+
+@dataclass(frozen=True, eq=False)
+class ModalAnalysis:
+    r"""Natural frequencies and modes of :math:`K\phi = \omega^2 M\phi`.
+
+    Attributes
+    ----------
+    frequencies : ndarray, shape (n,)
+        Natural frequencies in rad/s, ascending.
+    modes : ndarray, shape (n, n)
+        Mode shapes, one per column, mass-normalized: ``modes.T @ mass @ modes = I``.
+    mass, stiffness : ndarray, shape (n, n)
+        The matrices analysed.
+    """
+
+    frequencies: np.ndarray
+    modes: np.ndarray
+    mass: np.ndarray
+    stiffness: np.ndarray
+
+    @property
+    def frequencies_hz(self):
+        """ndarray, shape (n,): natural frequencies in Hz."""
+        return self.frequencies / (2 * np.pi)
+
+    def to_modal(self, x):
+        r"""Modal coordinates :math:`q = \Phi^T M x` of physical ones (last axis)."""
+        return np.asarray(x) @ (self.mass @ self.modes)
+
+    def plot(self, ax=None, *, labels=None):
+        """Bar chart of the mode shapes, one group of bars per degree of freedom."""
+        from . import plotting
+
+        return plotting.mode_components(self, ax=ax, labels=labels)

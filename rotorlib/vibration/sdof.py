@@ -1,4 +1,4 @@
-r"""Single-degree-of-freedom vibration: free and forced responses (book Sections 1.1-1.4).
+r"""Single degree of freedom: free and forced responses (book Sections 1.1-1.4).
 
 The spring-mass-damper
 
@@ -24,8 +24,8 @@ Rao, *Mechanical Vibrations* (2004), Chapters 2-3.
 
 import numpy as np
 
-from . import _validation as _v
-from .results import FrequencyResponse
+from .. import _validation as _v
+from ..results import FrequencyResponse
 
 __all__ = [
     "amplification_factor",

@@ -1,0 +1,255 @@
+r"""Analytical free vibration of uniform Euler-Bernoulli beams (book Section 1.6).
+
+For :math:`EI\,w'''' + m\ddot w = 0` the modes are
+:math:`w = \phi(x)e^{i\omega t}` with :math:`\phi'''' = \beta^4\phi`,
+:math:`\beta^4 = m\omega^2/EI`, so
+
+.. math:: \phi(x) = A\cosh\beta x + B\sinh\beta x + C\cos\beta x + D\sin\beta x
+
+and the four boundary conditions leave a nontrivial solution only at the
+roots :math:`\beta L` of a characteristic equation. The natural frequencies are
+:math:`\omega = (\beta L)^2\sqrt{EI/(mL^4)}`.
+
+Numerics. The textbook shape ``cosh - cos - sigma (sinh - sin)`` subtracts two
+numbers of size :math:`e^{\beta L}/2` to get one of size 1 and loses all
+digits past mode ~10. Here the hyperbolic part is carried as
+:math:`P e^{\beta(x-L)} + Q e^{-\beta x}`: every basis function is bounded by 1
+on the beam, the 4x4 boundary-condition matrix is well conditioned, its null
+vector gives the coefficients, and shapes of any mode are accurate to round-off.
+The characteristic equations are solved in the bounded forms
+:math:`\cos\beta L \pm \operatorname{sech}\beta L = 0` and
+:math:`\sin\beta L - \cos\beta L\tanh\beta L = 0`.
+
+References
+----------
+Ganguli & Panchore (2016), Section 1.6, Eqs. (1.32)-(1.44).
+Meirovitch, *Fundamentals of Vibrations* (2002), Section 8.9.
+Blevins, *Formulas for Natural Frequency and Mode Shape* (1979), Table 8-1.
+"""
+
+import numpy as np
+from scipy.optimize import brentq
+
+from . import _validation as _v
+
+__all__ = ["BOUNDARIES", "asymptotic_roots", "characteristic_roots", "mode_shape", "natural_frequencies"]
+
+#: Valid boundary names: end at x = 0, then end at x = L. "pinned" is simply supported.
+BOUNDARIES = ("pinned-pinned", "clamped-free", "pinned-free", "free-free", "clamped-clamped", "clamped-pinned")
+
+# Derivative orders fixed to zero at an end: clamped w = w' = 0, pinned
+# w = w'' = 0, free w'' = w''' = 0.
+_END_CONDITIONS = {"clamped": (0, 1), "pinned": (0, 2), "free": (2, 3)}
+
+#: Rigid-body modes that the elastic roots exclude (for the record in docs and errors).
+RIGID_MODES = {"pinned-free": "one rigid rotation about the pin (βL = 0)",
+               "free-free": "a rigid translation and a rigid rotation (βL = 0)"}
+
+
+def _boundary(boundary):
+    if not isinstance(boundary, str) or boundary not in BOUNDARIES:
+        raise ValueError(f"boundary must be one of {', '.join(repr(b) for b in BOUNDARIES)}; got {boundary!r}")
+    return boundary
+
+
+def _n_modes(n_modes, name="n_modes"):
+    if isinstance(n_modes, bool) or not isinstance(n_modes, (int, np.integer)) or n_modes < 1:
+        raise ValueError(f"{name} must be a positive integer, got {n_modes!r}")
+    return int(n_modes)
+
+
+def _characteristic(boundary):
+    """Bounded characteristic function f(x) of x = βL and the bracket of root n (1-based)."""
+    if boundary == "pinned-pinned":
+        return None, None
+    if boundary == "clamped-free":  # 1 + cos x cosh x = 0
+        return (lambda x: np.cos(x) + 1.0 / np.cosh(x)), (lambda n: ((n - 1) * np.pi, n * np.pi))
+    if boundary in ("free-free", "clamped-clamped"):  # cos x cosh x = 1, x = 0 excluded
+        return (lambda x: np.cos(x) - 1.0 / np.cosh(x)), (lambda n: (n * np.pi, (n + 1) * np.pi))
+    # pinned-free, clamped-pinned: tan x = tanh x, x = 0 excluded
+    return (lambda x: np.sin(x) - np.cos(x) * np.tanh(x)), (lambda n: (n * np.pi, (n + 0.5) * np.pi))
+
+
+def characteristic_roots(boundary, n_modes):
+    r"""Roots :math:`\beta L` of the first ``n_modes`` elastic modes, ascending.
+
+    =================  ==========================  ========================
+    boundary           characteristic equation     first roots
+    =================  ==========================  ========================
+    pinned-pinned      :math:`\sin\beta L = 0`      π, 2π, 3π
+    clamped-free       :math:`\cos\beta L\cosh\beta L = -1`   1.875104, 4.694091
+    pinned-free        :math:`\tan\beta L = \tanh\beta L`     3.926602, 7.068583
+    free-free          :math:`\cos\beta L\cosh\beta L = 1`    4.730041, 7.853205
+    clamped-clamped    :math:`\cos\beta L\cosh\beta L = 1`    4.730041, 7.853205
+    clamped-pinned     :math:`\tan\beta L = \tanh\beta L`     3.926602, 7.068583
+    =================  ==========================  ========================
+
+    Rigid-body modes (:math:`\beta L = 0`: one for pinned-free, two for
+    free-free) are excluded. Roots are found by Brent's method on a bounded
+    form of each equation, to about 1e-15 relative.
+
+    Parameters
+    ----------
+    boundary : str
+        One of :data:`BOUNDARIES`, naming the end at x = 0 first.
+    n_modes : int
+        Number of elastic modes, at least 1.
+
+    Returns
+    -------
+    ndarray, shape (n_modes,)
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Section 1.6; Blevins (1979), Table 8-1.
+
+    Examples
+    --------
+    >>> [round(float(r), 6) for r in characteristic_roots("clamped-free", 3)]
+    [1.875104, 4.694091, 7.854757]
+    """
+    boundary = _boundary(boundary)
+    n_modes = _n_modes(n_modes)
+    n = np.arange(1, n_modes + 1)
+    if boundary == "pinned-pinned":
+        return n * np.pi
+    f, bracket = _characteristic(boundary)
+    return np.array([brentq(f, *bracket(k), xtol=1e-15, rtol=4 * np.finfo(float).eps) for k in n])
+
+
+def asymptotic_roots(boundary, n_modes):
+    r"""Large-mode approximations of :math:`\beta L`: exact for pinned-pinned,
+    :math:`(2n-1)\pi/2` for clamped-free, :math:`(2n+1)\pi/2` for free-free and
+    clamped-clamped, :math:`(4n+1)\pi/4` for pinned-free and clamped-pinned.
+    The error falls like :math:`e^{-\beta L}`.
+
+    Examples
+    --------
+    >>> round(float(asymptotic_roots("clamped-free", 3)[-1]), 6)
+    7.853982
+    """
+    boundary = _boundary(boundary)
+    n = np.arange(1, _n_modes(n_modes) + 1)
+    return {
+        "pinned-pinned": n * np.pi,
+        "clamped-free": (2 * n - 1) * np.pi / 2,
+        "free-free": (2 * n + 1) * np.pi / 2,
+        "clamped-clamped": (2 * n + 1) * np.pi / 2,
+        "pinned-free": (4 * n + 1) * np.pi / 4,
+        "clamped-pinned": (4 * n + 1) * np.pi / 4,
+    }[boundary]
+
+
+def natural_frequencies(boundary, n_modes, *, flexural_stiffness, mass_per_length, length):
+    r"""Natural frequencies :math:`\omega_r = (\beta_r L)^2\sqrt{EI/(mL^4)}` in rad/s.
+
+    Parameters
+    ----------
+    boundary : str
+        One of :data:`BOUNDARIES`.
+    n_modes : int
+    flexural_stiffness : float
+        EI in N·m², positive.
+    mass_per_length : float
+        m in kg/m, positive.
+    length : float
+        L in m, positive.
+
+    Returns
+    -------
+    ndarray, shape (n_modes,)
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Eq. (1.36).
+
+    Examples
+    --------
+    >>> w = natural_frequencies("pinned-pinned", 2, flexural_stiffness=1.0, mass_per_length=1.0, length=1.0)
+    >>> [round(float(v), 6) for v in w / np.pi**2]
+    [1.0, 4.0]
+    """
+    ei = _v.positive(_v.finite_scalar(flexural_stiffness, "flexural_stiffness"), "flexural_stiffness")
+    m = _v.positive(_v.finite_scalar(mass_per_length, "mass_per_length"), "mass_per_length")
+    length = _v.positive(_v.finite_scalar(length, "length"), "length")
+    return characteristic_roots(boundary, n_modes) ** 2 * np.sqrt(ei / (m * length**4))
+
+
+def _basis(xi, lam, order):
+    """Bounded basis e^{xi-lam}, e^{-xi}, cos xi, sin xi and its d^order/dxi^order."""
+    xi = np.asarray(xi, dtype=float)
+    return np.stack([
+        np.exp(xi - lam),
+        (-1.0) ** order * np.exp(-xi),
+        np.cos(xi + order * np.pi / 2),
+        np.sin(xi + order * np.pi / 2),
+    ], axis=-1)
+
+
+def _coefficients(boundary, lam):
+    """Null vector of the boundary-condition matrix, normalised and signed."""
+    left, right = boundary.split("-")
+    rows = [_basis(0.0, lam, k) for k in _END_CONDITIONS[left]] + [_basis(lam, lam, k) for k in _END_CONDITIONS[right]]
+    _, s, vt = np.linalg.svd(np.array(rows))
+    if s[-1] > 1e-8 * s[0]:  # cannot happen for a converged root; guard against misuse
+        raise RuntimeError(f"no mode at βL = {lam!r} for {boundary} (smallest singular value {s[-1]:.1e})")
+    coef = vt[-1]
+    # unit mean square, (1/L)∫φ² dx = 1, by Gauss-Legendre (exact for these smooth, bounded shapes)
+    nodes, weights = np.polynomial.legendre.leggauss(int(2 * lam) + 40)
+    xi = 0.5 * lam * (nodes + 1.0)
+    coef = coef / np.sqrt(0.5 * np.dot(weights, (_basis(xi, lam, 0) @ coef) ** 2))
+    # sign: the first derivative at x = 0 that does not vanish is positive
+    for k in range(4):
+        value = _basis(0.0, lam, k) @ coef
+        if abs(value) > 1e-6:
+            return coef if value > 0 else -coef
+    raise AssertionError("unreachable: a nonzero mode has a nonzero derivative at x = 0")
+
+
+def mode_shape(boundary, mode, x, *, length, derivative=0):
+    r"""Elastic mode shape :math:`\phi_r(x)` (or a derivative) of a uniform beam.
+
+    Normalization: unit mean square, :math:`\frac1L\int_0^L \phi_r^2\,dx = 1`
+    (for the cantilever this is the classical
+    :math:`\cosh\beta x - \cos\beta x - \sigma(\sinh\beta x - \sin\beta x)`);
+    sign: the lowest derivative of :math:`\phi_r` that is nonzero at x = 0 is
+    positive. Accurate to round-off for any mode number (see the module notes).
+
+    Parameters
+    ----------
+    boundary : str
+        One of :data:`BOUNDARIES`.
+    mode : int
+        Elastic mode number, 1-based (rigid-body modes are not counted).
+    x : array_like
+        Positions in [0, length].
+    length : float
+        L, positive.
+    derivative : int, optional
+        0 for φ, 1 for dφ/dx, 2 for d²φ/dx² (curvature), 3 for d³φ/dx³.
+
+    Returns
+    -------
+    ndarray, with the shape of ``x``
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Eqs. (1.37)-(1.44), Figs. 1.10, 1.12, 1.14.
+
+    Examples
+    --------
+    >>> round(float(mode_shape("clamped-free", 1, 1.0, length=1.0)), 6)   # tip of the first cantilever mode
+    2.0
+    """
+    boundary = _boundary(boundary)
+    mode = _n_modes(mode, "mode")
+    length = _v.positive(_v.finite_scalar(length, "length"), "length")
+    x = _v.as_float_array(x, "x")
+    if np.any(x < 0) or np.any(x > length * (1 + 1e-12)):
+        raise ValueError(f"x must lie in [0, length] = [0, {length:g}]")
+    if derivative not in (0, 1, 2, 3) or isinstance(derivative, bool):
+        raise ValueError(f"derivative must be 0, 1, 2 or 3, got {derivative!r}")
+    lam = float(characteristic_roots(boundary, mode)[-1])
+    coef = _coefficients(boundary, lam)
+    beta = lam / length
+    return (_basis(beta * x, lam, derivative) @ coef) * beta**derivative
