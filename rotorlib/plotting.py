@@ -8,11 +8,15 @@ imported here only, and only when a plot is asked for.
 import numpy as np
 
 __all__ = [
+    "beam_mode_explorer",
+    "beam_modes",
     "forced_vibration_explorer",
     "free_vibration_explorer",
     "frequency_response",
+    "mode_components",
     "style",
     "time_response",
+    "two_dof_explorer",
 ]
 
 #: rcParams for plots that read well on a projector and in the HTML book.
@@ -178,3 +182,102 @@ def forced_vibration_explorer(fig, *, damping_ratio, frequency_ratio, beta_max=3
     ax_t.legend(loc="upper left", ncol=2, fontsize="small")
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.22)  # cheaper than tight_layout
     return ax_d, ax_t
+
+
+def mode_components(result, *, ax=None, labels=None):
+    """Grouped bars of mode shapes (one group per degree of freedom, one bar per mode).
+
+    Parameters
+    ----------
+    result : rotorlib.results.ModalAnalysis
+    labels : list of str, optional
+        Names of the degrees of freedom.
+    """
+    ax = _axes(ax)
+    modes = result.modes
+    n_dof, n_modes = modes.shape
+    width = 0.8 / n_modes
+    pos = np.arange(n_dof)
+    for j in range(n_modes):
+        ax.bar(pos + (j - (n_modes - 1) / 2) * width, modes[:, j], width,
+               label=f"mode {j + 1}: ω = {result.frequencies[j]:.4g} rad/s")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.set_xticks(pos, labels or [f"x{i + 1}" for i in range(n_dof)])
+    ax.set_ylabel("mass-normalized amplitude")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
+    """The first ``n_modes`` elastic mode shapes of a uniform beam (Figs. 1.10, 1.12, 1.14).
+
+    Shapes are normalized to unit mean square (see :func:`rotorlib.beams.mode_shape`).
+    """
+    from .beams import characteristic_roots, mode_shape
+
+    ax = _axes(ax)
+    x = np.linspace(0.0, length, points)
+    roots = characteristic_roots(boundary, n_modes)
+    for r in range(1, n_modes + 1):
+        ax.plot(x / length, mode_shape(boundary, r, x, length=length), label=f"mode {r}, βL = {roots[r - 1]:.4f}")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.set_xlabel("x / L")
+    ax.set_ylabel("φ(x)")
+    ax.set_title(f"{boundary} beam")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def beam_mode_explorer(fig, *, boundary, mode):
+    """One frame of the beam-mode explorer: shape, nodes and curvature of one mode."""
+    from .beams import characteristic_roots, mode_shape
+
+    ax = fig.add_subplot()
+    x = np.linspace(0.0, 1.0, 801)
+    phi = mode_shape(boundary, mode, x, length=1.0)
+    curvature = mode_shape(boundary, mode, x, length=1.0, derivative=2)
+    lam = characteristic_roots(boundary, mode)[-1]
+    ax.plot(x, phi, label="φ(x)")
+    ax.plot(x, curvature / lam**2, "--", lw=1.2, label="φ''(x) / β²  (bending moment)")
+    inner = np.flatnonzero(np.sign(phi[1:-2]) != np.sign(phi[2:-1])) + 1
+    ax.plot(x[inner], np.zeros(inner.size), "o", color="C3", label=f"{inner.size} interior nodes")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.set_ylim(-2.6, 3.2)
+    ax.set_xlabel("x / L")
+    ax.set_title(f"{boundary}, mode {mode}: βL = {lam:.6f}, ω = {lam**2:.4g} √(EI/mL⁴)", fontsize="medium")
+    ax.legend(loc="upper left", ncol=3, fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9)
+    return ax
+
+
+def two_dof_explorer(fig, *, mass_ratio, stiffness_ratio, points=1500):
+    """One frame of the two-DOF explorer (Fig. 1.8 system forced at mass 1).
+
+    Masses m1 = 1, m2 = ``mass_ratio``; springs k1 = 1, k2 = ``stiffness_ratio``.
+    Left: the two mode shapes. Right: steady amplitude of each mass against
+    frequency, with the natural frequencies and the anti-resonance of mass 1
+    (ω² = k2/m2) marked.
+    """
+    from .vibration import harmonic_response, modal_analysis, two_dof_matrices
+
+    ax_m, ax_f = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 2]})
+    mass, stiffness = two_dof_matrices(1.0, mass_ratio, 1.0, stiffness_ratio)
+    modal = modal_analysis(mass, stiffness)
+    mode_components(modal, ax=ax_m, labels=["m1", "m2"])
+    ax_m.legend(fontsize="x-small")
+    w_max = 1.6 * modal.frequencies[-1]
+    w = np.linspace(0.0, w_max, points) + w_max / (3.1 * points)  # never exactly on a resonance
+    x = np.abs(harmonic_response(w, mass=mass, stiffness=stiffness, force=[1.0, 0.0]))
+    ax_f.semilogy(w, x[:, 0], label="|X1|, mass 1 (forced)")
+    ax_f.semilogy(w, x[:, 1], label="|X2|, mass 2")
+    for wn in modal.frequencies:
+        ax_f.axvline(wn, color="0.5", ls=":", lw=1)
+    w_anti = np.sqrt(stiffness_ratio / mass_ratio)
+    ax_f.axvline(w_anti, color="C0", ls="--", lw=1, label=f"anti-resonance √(k2/m2) = {w_anti:.3g}")
+    ax_f.set_ylim(1e-3, 1e3)
+    ax_f.set_xlabel("ω / √(k1/m1)")
+    ax_f.set_ylabel("amplitude / (P1/k1)")
+    ax_f.set_title(f"m2/m1 = {mass_ratio:g}, k2/k1 = {stiffness_ratio:g}", fontsize="medium")
+    ax_f.legend(loc="upper right", fontsize="x-small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.25)
+    return ax_m, ax_f
