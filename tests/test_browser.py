@@ -23,6 +23,9 @@ PAGES = {
     "book/notation.html": {"math": True, "figures": False, "widgets": False},
     "chapters/ch01_vibration/01_sdof_free.html": {"math": True, "figures": True, "widgets": True},
     "chapters/ch01_vibration/02_sdof_forced.html": {"math": True, "figures": True, "widgets": True},
+    "chapters/ch01_vibration/03_two_dof.html": {"math": True, "figures": True, "widgets": True},
+    "chapters/ch01_vibration/04_continuous_beam.html": {"math": True, "figures": True, "widgets": True},
+    "chapters/ch01_vibration/05_lagrange_modal.html": {"math": True, "figures": True, "widgets": False},
 }
 
 pytestmark = pytest.mark.browser
