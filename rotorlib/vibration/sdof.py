@@ -45,6 +45,17 @@ def _times(t):
     return t
 
 
+def _oscillator(t, natural_frequency, damping_ratio, x0, v0):
+    """Validated (t, wn, zeta, x0, v0) shared by the free and forced responses."""
+    return (
+        _times(t),
+        _v.positive(_v.finite_scalar(natural_frequency, "natural_frequency"), "natural_frequency"),
+        _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio"),
+        _v.finite_scalar(x0, "x0"),
+        _v.finite_scalar(v0, "v0"),
+    )
+
+
 def damping_regime(damping_ratio):
     """Name the regime of a damping ratio: ``"undamped"``, ``"underdamped"``,
     ``"critically damped"`` or ``"overdamped"``.
@@ -119,12 +130,7 @@ def free_response(t, *, natural_frequency, damping_ratio=0.0, x0=0.0, v0=0.0):
     >>> [round(float(v), 6) for v in x]
     [1.0, -0.416147]
     """
-    t = _times(t)
-    wn = _v.positive(_v.finite_scalar(natural_frequency, "natural_frequency"), "natural_frequency")
-    zeta = _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio")
-    x0 = _v.finite_scalar(x0, "x0")
-    v0 = _v.finite_scalar(v0, "v0")
-    return _free(t, wn, zeta, x0, v0)
+    return _free(*_oscillator(t, natural_frequency, damping_ratio, x0, v0))
 
 
 def forced_response(
@@ -189,14 +195,10 @@ def forced_response(
     >>> round(float(x[1]), 6)   # resonance: (sin t - t cos t)/2
     0.020317
     """
-    t = _times(t)
-    wn = _v.positive(_v.finite_scalar(natural_frequency, "natural_frequency"), "natural_frequency")
+    t, wn, zeta, x0, v0 = _oscillator(t, natural_frequency, damping_ratio, x0, v0)
     k = _v.positive(_v.finite_scalar(stiffness, "stiffness"), "stiffness")
     p0 = _v.finite_scalar(force_amplitude, "force_amplitude")
     w = _v.nonnegative(_v.finite_scalar(forcing_frequency, "forcing_frequency"), "forcing_frequency")
-    zeta = _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio")
-    x0 = _v.finite_scalar(x0, "x0")
-    v0 = _v.finite_scalar(v0, "v0")
 
     xs = p0 / k
     beta = w / wn
