@@ -9,6 +9,12 @@ Submodules
 vibration
     Free and forced responses of one and several degrees of freedom, modal
     analysis, the pendulum (book Sections 1.1-1.5, 1.7-1.9).
+aero
+    Momentum theory, forward-flight and linear inflow, blade element theory
+    (Sections 1.10-1.13).
+flap
+    The rigid flapping blade: equation, harmonic balance, stability in hover
+    (Section 1.14).
 beams
     Analytical Euler-Bernoulli beam roots, frequencies and mode shapes
     (Section 1.6).
@@ -26,7 +32,7 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("beams", "plotting", "results", "vibration", "widgets")
+_SUBMODULES = ("aero", "beams", "flap", "plotting", "results", "vibration", "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 
 

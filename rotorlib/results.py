@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["FrequencyResponse", "ModalAnalysis"]
+__all__ = ["FrequencyResponse", "InflowSolution", "LinearInflow", "ModalAnalysis", "PeriodicResponse"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,3 +81,98 @@ class ModalAnalysis:
         from . import plotting
 
         return plotting.mode_components(self, ax=ax, labels=labels)
+
+
+@dataclass(frozen=True, eq=False)
+class InflowSolution:
+    """Uniform inflow ratio from Glauert's momentum equation, with its iteration record.
+
+    Attributes
+    ----------
+    inflow : float
+        λ = (V sin α + v_i)/(ΩR), positive down through the disk.
+    induced : float
+        λ_i = v_i/(ΩR), the induced part, λ - μ tan α.
+    iterations : int
+        Newton steps taken.
+    converged : bool
+        Whether |f(λ)| fell below the tolerance.
+    residual : float
+        |f(λ)| at the returned value.
+    history : ndarray, shape (iterations + 1,)
+        |f(λ_n)| from the starting value on: its quadratic fall is Newton's signature.
+    """
+
+    inflow: float
+    induced: float
+    iterations: int
+    converged: bool
+    residual: float
+    history: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class LinearInflow:
+    r"""Linear inflow :math:`\lambda(r, \psi) = \lambda_0(1 + k_x r\cos\psi + k_y r\sin\psi)`.
+
+    Attributes
+    ----------
+    mean : float
+        λ0, the uniform (momentum) value.
+    kx, ky : float
+        Longitudinal and lateral gradients.
+    model : str
+        Name of the model that gave kx and ky.
+    wake_skew : float
+        Wake skew angle χ = atan(μ/λ0) in rad.
+    """
+
+    mean: float
+    kx: float
+    ky: float
+    model: str
+    wake_skew: float
+
+    def __call__(self, r, psi):
+        """λ at radius r (over R) and azimuth ψ (rad); broadcasts."""
+        r, psi = np.asarray(r, dtype=float), np.asarray(psi, dtype=float)
+        return self.mean * (1.0 + self.kx * r * np.cos(psi) + self.ky * r * np.sin(psi))
+
+
+@dataclass(frozen=True, eq=False)
+class PeriodicResponse:
+    r"""A periodic response as a Fourier series in azimuth,
+    :math:`\beta(\psi) = \beta_0 + \sum_n(\beta_{nc}\cos n\psi + \beta_{ns}\sin n\psi)`.
+
+    Attributes
+    ----------
+    mean : float
+        β0.
+    cos, sin : ndarray, shape (N,)
+        β_nc and β_ns for n = 1..N (rad).
+    residual : float
+        Largest |equation residual| of the truncated series on a fine azimuth grid.
+    """
+
+    mean: float
+    cos: np.ndarray
+    sin: np.ndarray
+    residual: float
+
+    @property
+    def n_harmonics(self):
+        """int: N, the number of harmonics kept."""
+        return self.cos.size
+
+    def __call__(self, psi, derivative=0):
+        """β(ψ), or its ``derivative``-th derivative with respect to ψ (0, 1 or 2)."""
+        psi = np.asarray(psi, dtype=float)
+        n = np.arange(1, self.n_harmonics + 1)
+        phase = np.multiply.outer(psi, n)
+        if derivative == 0:
+            return self.mean + np.cos(phase) @ self.cos + np.sin(phase) @ self.sin
+        if derivative == 1:
+            return (-np.sin(phase) * n) @ self.cos + (np.cos(phase) * n) @ self.sin
+        if derivative == 2:
+            return (-np.cos(phase) * n**2) @ self.cos + (-np.sin(phase) * n**2) @ self.sin
+        raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")

@@ -1,0 +1,43 @@
+"""Rotor aerodynamics (book Sections 1.10-1.13).
+
+- :mod:`~rotorlib.aero.momentum`: hover, climb and forward-flight inflow by
+  momentum theory, Newton-Raphson on Glauert's equation, linear inflow models;
+- :mod:`~rotorlib.aero.blade_element`: blade element velocities and loads,
+  thrust and power by integration over the disk, blade element momentum theory.
+
+Everything is importable from ``rotorlib.aero`` directly.
+"""
+
+from .blade_element import (
+    RotorCoefficients,
+    bemt_inflow,
+    rotor_coefficients,
+    section_loads,
+    section_velocities,
+    thrust_coefficient_linear,
+)
+from .momentum import (
+    INFLOW_MODELS,
+    ConvergenceWarning,
+    climb_inflow,
+    forward_flight_inflow,
+    hover_inflow,
+    ideal_power_coefficient,
+    linear_inflow,
+)
+
+__all__ = [
+    "INFLOW_MODELS",
+    "ConvergenceWarning",
+    "RotorCoefficients",
+    "bemt_inflow",
+    "climb_inflow",
+    "forward_flight_inflow",
+    "hover_inflow",
+    "ideal_power_coefficient",
+    "linear_inflow",
+    "rotor_coefficients",
+    "section_loads",
+    "section_velocities",
+    "thrust_coefficient_linear",
+]

@@ -1,0 +1,207 @@
+r"""The rigid flapping blade (book Section 1.14).
+
+A rigid blade hinged at the rotor centre flaps by β under centrifugal,
+inertial and aerodynamic moments. With azimuth ψ = Ωt as the clock, the Lock
+number :math:`\gamma = \rho acR^4/I_b` and the rotating flap frequency ν (1
+for a central hinge without spring), the moment balance is
+(Eqs. (1.96)-(1.106))
+
+.. math::
+    \beta'' + \nu^2\beta = \gamma\bar M, \qquad
+    \bar M = \frac12\int_0^1\left[\theta U_T^2 - U_PU_T\right] r\,dr,
+
+with :math:`U_T = r + \mu\sin\psi`, :math:`U_P = \lambda + r\beta' + \mu\beta\cos\psi`
+and :math:`\theta = \theta_0 + \theta_{tw}r + \theta_{1c}\cos\psi + \theta_{1s}\sin\psi`.
+Carrying out the integral (inflow :math:`\lambda_0(1 + k_xr\cos\psi + k_yr\sin\psi)`):
+
+.. math::
+    \beta'' + C(\psi)\beta' + K(\psi)\beta = F(\psi),
+
+.. math::
+    C &= \gamma\left(\tfrac18 + \tfrac{\mu}{6}\sin\psi\right), \qquad
+    K = \nu^2 + \gamma\mu\cos\psi\left(\tfrac16 + \tfrac{\mu}{4}\sin\psi\right),\\
+    F &= \gamma\Big[(\theta_0 + \theta_{1c}\cos\psi + \theta_{1s}\sin\psi)
+         \left(\tfrac18 + \tfrac{\mu}{3}\sin\psi + \tfrac{\mu^2}{4}\sin^2\psi\right)
+       + \theta_{tw}\left(\tfrac1{10} + \tfrac{\mu}{4}\sin\psi + \tfrac{\mu^2}{6}\sin^2\psi\right)\\
+      &\qquad - \lambda_0\left(\tfrac16 + \tfrac{\mu}{4}\sin\psi\right)
+       - \lambda_0(k_x\cos\psi + k_y\sin\psi)\left(\tfrac18 + \tfrac{\mu}{6}\sin\psi\right)\Big].
+
+Small angles, no reverse-flow correction, no hinge offset or root cut-out.
+
+References
+----------
+Ganguli & Panchore (2016), Section 1.14, Eqs. (1.93)-(1.107).
+Johnson, *Helicopter Theory* (1980), Sections 5.2-5.4; Leishman (2002), Section 4.7.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from . import _validation as _v
+from .results import LinearInflow, PeriodicResponse
+
+__all__ = ["FlappingBlade", "hover_flap_roots"]
+
+
+def hover_flap_roots(lock_number, flap_frequency=1.0):
+    r"""Roots per rev of the hover flap equation :math:`\beta'' + \frac\gamma8\beta' + \nu^2\beta = 0`.
+
+    :math:`s = -\gamma/16 \pm i\sqrt{\nu^2 - (\gamma/16)^2}`, a complex pair
+    (or a real pair when :math:`\gamma > 16\nu`, overdamped). Ordered with the
+    positive imaginary part (or the slower real root) first.
+
+    Examples
+    --------
+    >>> hover_flap_roots(8.0)
+    array([-0.5+0.8660254j, -0.5-0.8660254j])
+    """
+    gamma = _v.nonnegative(_v.finite_scalar(lock_number, "lock_number"), "lock_number")
+    nu = _v.positive(_v.finite_scalar(flap_frequency, "flap_frequency"), "flap_frequency")
+    d = gamma / 16.0
+    if nu * nu >= d * d:
+        w = np.sqrt(nu * nu - d * d)
+        return np.array([-d + 1j * w, -d - 1j * w])
+    split = np.sqrt(d * d - nu * nu)
+    return np.array([-d + split, -d - split], dtype=complex)
+
+
+@dataclass(frozen=True)
+class FlappingBlade:
+    """A rigid, centrally hinged blade in hover or forward flight.
+
+    Parameters (all keyword, angles in rad)
+    ----------------------------------------
+    lock_number : float
+        γ ≥ 0.
+    flap_frequency : float
+        ν per rev (1 for a central hinge; above 1 with a hinge spring).
+    advance_ratio : float
+        μ ≥ 0.
+    collective, twist, cyclic_cos, cyclic_sin : float
+        θ0, θtw, θ1c, θ1s.
+    inflow : float or LinearInflow
+        Uniform λ, or a :class:`~rotorlib.results.LinearInflow`.
+    """
+
+    lock_number: float
+    flap_frequency: float = 1.0
+    advance_ratio: float = 0.0
+    collective: float = 0.0
+    twist: float = 0.0
+    cyclic_cos: float = 0.0
+    cyclic_sin: float = 0.0
+    inflow: object = 0.0
+
+    def __post_init__(self):
+        for name in ("lock_number", "advance_ratio"):
+            object.__setattr__(self, name, _v.nonnegative(_v.finite_scalar(getattr(self, name), name), name))
+        object.__setattr__(self, "flap_frequency",
+                           _v.positive(_v.finite_scalar(self.flap_frequency, "flap_frequency"), "flap_frequency"))
+        for name in ("collective", "twist", "cyclic_cos", "cyclic_sin"):
+            object.__setattr__(self, name, _v.finite_scalar(getattr(self, name), name))
+        if not isinstance(self.inflow, LinearInflow):
+            object.__setattr__(self, "inflow", _v.finite_scalar(self.inflow, "inflow"))
+
+    def _inflow_parts(self):
+        if isinstance(self.inflow, LinearInflow):
+            return self.inflow.mean, self.inflow.kx, self.inflow.ky
+        return self.inflow, 0.0, 0.0
+
+    def coefficients(self, psi):
+        """C(ψ), K(ψ), F(ψ) of β'' + Cβ' + Kβ = F (see the module notes); arrays like ``psi``."""
+        psi = _v.as_float_array(psi, "psi")
+        g, mu, nu = self.lock_number, self.advance_ratio, self.flap_frequency
+        lam, kx, ky = self._inflow_parts()
+        s, c = np.sin(psi), np.cos(psi)
+        damping = g * (1 / 8 + mu * s / 6)
+        stiffness = nu * nu + g * mu * c * (1 / 6 + mu * s / 4)
+        pitch = self.collective + self.cyclic_cos * c + self.cyclic_sin * s
+        force = g * (pitch * (1 / 8 + mu * s / 3 + mu * mu * s * s / 4)
+                     + self.twist * (1 / 10 + mu * s / 4 + mu * mu * s * s / 6)
+                     - lam * (1 / 6 + mu * s / 4)
+                     - lam * (kx * c + ky * s) * (1 / 8 + mu * s / 6))
+        return damping, stiffness, force
+
+    def harmonic_balance(self, n_harmonics=6):
+        r"""Periodic solution as a Fourier series with ``n_harmonics`` harmonics (Eq. (1.107)).
+
+        Galerkin harmonic balance: the residual of the truncated series is made
+        orthogonal to 1, cos nψ, sin nψ (n ≤ N). The coefficients are
+        trigonometric polynomials of degree 2, so a grid of 4N + 16 azimuths
+        evaluates the projections exactly. The error falls geometrically with N.
+
+        Returns
+        -------
+        PeriodicResponse
+        """
+        n_h = _v.positive_int(n_harmonics, "n_harmonics")
+        m = 4 * n_h + 16
+        psi = 2 * np.pi * np.arange(m) / m
+        n = np.arange(1, n_h + 1)
+        ph = np.outer(psi, n)
+        basis = np.hstack([np.ones((m, 1)), np.cos(ph), np.sin(ph)])               # β
+        d1 = np.hstack([np.zeros((m, 1)), -np.sin(ph) * n, np.cos(ph) * n])      # β'
+        d2 = np.hstack([np.zeros((m, 1)), -np.cos(ph) * n**2, -np.sin(ph) * n**2])  # β''
+        damping, stiffness, force = self.coefficients(psi)
+        operator = d2 + damping[:, None] * d1 + stiffness[:, None] * basis
+        matrix = basis.T @ operator
+        try:
+            x = np.linalg.solve(matrix, basis.T @ force)
+        except np.linalg.LinAlgError:
+            raise ValueError("no unique periodic solution: without aerodynamics (lock_number = 0) the blade "
+                             "has free periodic motions when flap_frequency is a whole number") from None
+        fine = np.linspace(0.0, 2 * np.pi, 721)
+        resp = PeriodicResponse(mean=float(x[0]), cos=x[1:n_h + 1], sin=x[n_h + 1:], residual=0.0)
+        c_f, k_f, f_f = self.coefficients(fine)
+        res = resp(fine, 2) + c_f * resp(fine, 1) + k_f * resp(fine) - f_f
+        return PeriodicResponse(mean=resp.mean, cos=resp.cos, sin=resp.sin, residual=float(np.max(np.abs(res))))
+
+    def classical_coefficients(self):
+        r"""Closed-form β0, β1c, β1s of the first-harmonic theory (ν = 1 only).
+
+        With one harmonic, ν = 1, and inflow :math:`\lambda_0(1 + k_xr\cos\psi + k_yr\sin\psi)`:
+
+        .. math::
+            \beta_0 &= \gamma\left[\frac{\theta_0}{8}(1+\mu^2) + \theta_{tw}\left(\frac1{10} + \frac{\mu^2}{12}\right)
+                       + \frac{\mu\theta_{1s}}{6} - \frac{\lambda_0}{6} - \frac{\mu k_y\lambda_0}{12}\right],\\
+            \beta_{1c} &= -\frac{\tfrac83\mu\theta_0 + 2\mu\theta_{tw} - 2\mu\lambda_0 + (1 + \tfrac32\mu^2)\theta_{1s}
+                          - k_y\lambda_0}{1 - \mu^2/2},\\
+            \beta_{1s} &= \theta_{1c} - \frac{\tfrac43\mu\beta_0 + k_x\lambda_0}{1 + \mu^2/2}.
+
+        (Derived in the chapter notebook; Johnson 1980, Eq. 5.45, in its own sign
+        conventions.) Returns ``(beta0, beta1c, beta1s)`` in rad.
+        """
+        if self.flap_frequency != 1.0:
+            raise ValueError(f"classical_coefficients needs flap_frequency = 1, got {self.flap_frequency!r}; "
+                             "use harmonic_balance(1) for the same truncation with a flap spring")
+        g, mu = self.lock_number, self.advance_ratio
+        lam, kx, ky = self._inflow_parts()
+        t0, tw, t1c, t1s = self.collective, self.twist, self.cyclic_cos, self.cyclic_sin
+        beta0 = g * (t0 * (1 + mu * mu) / 8 + tw * (1 / 10 + mu * mu / 12) + mu * t1s / 6 - lam / 6
+                     - mu * ky * lam / 12)
+        beta1c = -(8 / 3 * mu * t0 + 2 * mu * tw - 2 * mu * lam + (1 + 1.5 * mu * mu) * t1s - ky * lam) / (
+            1 - mu * mu / 2)
+        beta1s = t1c - (4 / 3 * mu * beta0 + kx * lam) / (1 + mu * mu / 2)
+        return float(beta0), float(beta1c), float(beta1s)
+
+    def integrate(self, psi, *, flap=0.0, flap_rate=0.0, rtol=1e-10, atol=1e-12):
+        """Time integration of the flap equation from β(ψ0) = ``flap``, β'(ψ0) = ``flap_rate``.
+
+        ``psi`` is an increasing array of azimuths (rad) at which β is returned;
+        scipy's DOP853. Returns ``(beta, beta_rate)`` arrays.
+        """
+        psi = _v.as_float_array(psi, "psi")
+        if psi.ndim != 1 or psi.size < 2 or np.any(np.diff(psi) <= 0):
+            raise ValueError("psi must be an increasing 1-D array of at least two azimuths")
+
+        def rhs(p, y):
+            c, k, f = self.coefficients(p)
+            return [y[1], f - c * y[1] - k * y[0]]
+
+        start = [_v.finite_scalar(flap, "flap"), _v.finite_scalar(flap_rate, "flap_rate")]
+        sol = solve_ivp(rhs, (psi[0], psi[-1]), start, t_eval=psi, method="DOP853", rtol=rtol, atol=atol)
+        if not sol.success:
+            raise RuntimeError(f"flap integration failed: {sol.message}")
+        return sol.y[0], sol.y[1]

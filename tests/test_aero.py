@@ -1,0 +1,162 @@
+"""rotorlib.aero against closed forms, scipy's brentq and the momentum balance.
+
+References: momentum theory (Johnson 1980, Secs. 2.3 and 4.1; Leishman 2002,
+Secs. 2.4-2.14); linear blade element theory closed forms (Johnson 1980, Sec. 2.4
+and 5.2, derived again in the chapter notebook); Brent's root finder.
+"""
+
+import warnings
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.optimize import brentq
+
+from rotorlib import aero
+
+
+def glauert(lam, ct, mu, alpha):
+    return lam - mu * np.tan(alpha) - ct / (2 * np.sqrt(mu**2 + lam**2))
+
+
+def test_hover_inflow():
+    assert aero.hover_inflow(0.008) == pytest.approx(np.sqrt(0.004), rel=1e-15)
+    assert aero.hover_inflow([0.0, 0.002]).tolist() == [0.0, pytest.approx(np.sqrt(0.001))]
+
+
+def test_climb_inflow_satisfies_momentum():
+    # CT = 2 lambda (lambda - lambda_c)
+    lam = aero.climb_inflow(0.006, 0.05)
+    assert 2 * lam * (lam - 0.05) == pytest.approx(0.006, rel=1e-13)
+
+
+def test_ideal_power():
+    assert aero.ideal_power_coefficient(0.008) == pytest.approx(0.008 * np.sqrt(0.004), rel=1e-14)
+
+
+@settings(max_examples=150, deadline=None)
+@given(ct=st.floats(1e-4, 0.02), mu=st.floats(0.0, 0.5), alpha=st.floats(-0.2, 0.2))
+def test_newton_inflow_solves_glauert_and_matches_brentq(ct, mu, alpha):
+    sol = aero.forward_flight_inflow(ct, mu, alpha)
+    assert sol.converged and sol.iterations <= 12
+    assert abs(glauert(sol.inflow, ct, mu, alpha)) <= 1e-12
+    # the root lies between mu tan(alpha) (f < 0 there) and that plus the hover value (f >= 0)
+    low = mu * np.tan(alpha)
+    ref = brentq(glauert, low + 1e-9, low + np.sqrt(ct / 2) + 1e-3, args=(ct, mu, alpha), xtol=1e-15, rtol=1e-15)
+    # Newton stops at |f| <= 1e-12 and f' >= 1, so its lambda is within 1e-12 of the root
+    assert sol.inflow == pytest.approx(ref, abs=1.01e-12)
+    assert sol.induced == pytest.approx(sol.inflow - mu * np.tan(alpha), abs=1e-15)
+
+
+def test_newton_converges_quadratically():
+    sol = aero.forward_flight_inflow(0.006, 0.1, 0.02)
+    h = sol.history
+    assert sol.iterations >= 3
+    # e_{n+1} ~ C e_n^2: the ratio log e_{n+1} / log e_n approaches 2
+    ratios = np.log(h[2:-1]) / np.log(h[1:-2])
+    assert ratios[-1] > 1.7
+
+
+def test_hover_limit_and_high_speed_limit():
+    assert aero.forward_flight_inflow(0.006, 0.0).inflow == pytest.approx(np.sqrt(0.003), rel=1e-14)
+    assert aero.forward_flight_inflow(0.006, 1e-9).inflow == pytest.approx(np.sqrt(0.003), rel=1e-9)
+    # at high speed lambda_i -> CT / (2 mu)
+    assert aero.forward_flight_inflow(0.006, 0.5).induced == pytest.approx(0.006 / 1.0, rel=2e-3)
+    assert aero.forward_flight_inflow(0.0, 0.3, 0.1).inflow == pytest.approx(0.3 * np.tan(0.1), rel=1e-15)
+
+
+def test_non_convergence_is_reported():
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sol = aero.forward_flight_inflow(0.006, 0.1, 0.02, max_iter=1)
+    assert not sol.converged and sol.iterations == 1
+    assert any(issubclass(w.category, aero.ConvergenceWarning) for w in caught)
+
+
+def test_linear_inflow_models():
+    mu, ct, alpha = 0.25, 0.006, 0.05
+    lam = aero.forward_flight_inflow(ct, mu, alpha).inflow
+    chi = np.arctan(mu / lam)
+    drees = aero.linear_inflow(ct, mu, alpha)
+    # Drees as Johnson (1980) writes it, and as Leishman (2002) writes it: the same number
+    johnson = 4 / 3 * ((1 - 1.8 * mu**2) * np.sqrt(1 + (lam / mu) ** 2) - lam / mu)
+    leishman = 4 / 3 * (1 - np.cos(chi) - 1.8 * mu**2) / np.sin(chi)
+    assert drees.kx == pytest.approx(johnson, rel=1e-12) and drees.kx == pytest.approx(leishman, rel=1e-12)
+    assert drees.ky == pytest.approx(-2 * mu)
+    book = aero.linear_inflow(ct, mu, alpha, model="drees-book")
+    assert book.kx - drees.kx == pytest.approx(2.4 * mu * lam, rel=1e-10)
+    assert aero.linear_inflow(ct, mu, alpha, model="coleman").kx == pytest.approx(np.tan(chi / 2))
+    assert aero.linear_inflow(ct, mu, alpha, model="white-blake").kx == pytest.approx(np.sqrt(2) * np.sin(chi))
+    assert aero.linear_inflow(ct, mu, alpha, model="pitt-peters").kx == pytest.approx(15 * np.pi / 23 * np.tan(chi / 2))
+    assert aero.linear_inflow(ct, mu, alpha, model="howlett").kx == pytest.approx(np.sin(chi) ** 2)
+    # the linear distribution keeps the mean: its disk average is lambda_0
+    r, psi = np.meshgrid(np.linspace(0, 1, 11), np.linspace(0, 2 * np.pi, 64, endpoint=False))
+    assert np.average(drees(r, psi), weights=r) == pytest.approx(lam, rel=1e-12)
+
+
+def test_drees_hover_limit_is_smooth():
+    assert aero.linear_inflow(0.006, 1e-8).kx == pytest.approx(0.0, abs=1e-5)
+
+
+def test_section_loads_small_angle_limit():
+    ut, up, theta = 0.8, 1e-5, 0.05
+    exact = aero.section_loads(ut, up, theta, lift_slope=5.7, drag_coefficient=0.01)
+    small = aero.section_loads(ut, up, theta, lift_slope=5.7, drag_coefficient=0.01, small_angle=True)
+    assert exact[0] == pytest.approx(small[0], rel=1e-4) and exact[1] == pytest.approx(small[1], rel=1e-3)
+
+
+@pytest.mark.parametrize("mu", [0.0, 0.15, 0.35])
+def test_blade_element_thrust_matches_closed_form(mu):
+    kw = dict(solidity=0.08, collective=0.14, twist=-0.14, cyclic_sin=-0.06, advance_ratio=mu, inflow=0.04)
+    numeric = aero.rotor_coefficients(**kw, lift_slope=5.7, small_angle=True).thrust
+    closed = aero.thrust_coefficient_linear(**kw, lift_slope=5.7)
+    assert numeric == pytest.approx(closed, rel=1e-13)
+
+
+def test_hover_power_is_induced_plus_profile():
+    # linear theory: C_P = lambda C_T + sigma Cd0 / 8 in hover with uniform inflow
+    c = aero.rotor_coefficients(solidity=0.1, collective=0.15, inflow=0.05, lift_slope=6.0, drag_coefficient=0.01,
+                                small_angle=True)
+    assert c.power == pytest.approx(0.05 * c.thrust + 0.1 * 0.01 / 8, rel=1e-13)
+
+
+def test_bemt_momentum_and_blade_element_agree():
+    r = np.linspace(0.01, 1.0, 200)
+    theta = 0.2 - 0.1 * r
+    lam = aero.bemt_inflow(r, theta, solidity=0.1, lift_slope=5.7, climb_ratio=0.02)
+    assert 4 * lam * (lam - 0.02) == pytest.approx(0.5 * 0.1 * 5.7 * (theta * r - lam), rel=1e-12)
+
+
+def test_bemt_ideal_twist_gives_uniform_inflow():
+    # theta = theta_tip / r makes lambda uniform and equal to sqrt(CT/2) (Leishman 2002, Sec. 3.3.3)
+    r = np.linspace(0.1, 1.0, 50)
+    lam = aero.bemt_inflow(r, 0.08 / r, solidity=0.1, lift_slope=5.7)
+    assert np.ptp(lam) < 1e-15
+    ct = 0.5 * 0.1 * 5.7 * (0.08 - lam[0]) / 2   # integral of (theta_tip r - lambda r) dr over [0, 1]
+    assert lam[0] == pytest.approx(np.sqrt(ct / 2), rel=1e-12)
+
+
+BAD = [
+    (lambda: aero.hover_inflow(-0.001), ValueError, "thrust_coefficient must be non-negative"),
+    (lambda: aero.hover_inflow(np.nan), ValueError, "thrust_coefficient must be finite"),
+    (lambda: aero.forward_flight_inflow(0.005, -0.1), ValueError, "advance_ratio must be non-negative"),
+    (lambda: aero.forward_flight_inflow(0.005, 0.1, 2.0), ValueError, "disk_angle must satisfy"),
+    (lambda: aero.forward_flight_inflow(0.005, 0.1, max_iter=0), ValueError, "max_iter must be a positive integer"),
+    (lambda: aero.forward_flight_inflow("x", 0.1), TypeError, "thrust_coefficient must be a real scalar"),
+    (lambda: aero.linear_inflow(0.005, 0.1, model="mangler"), ValueError, "'drees', 'drees-book', 'coleman'"),
+    (lambda: aero.climb_inflow(0.005, -0.01), ValueError, "climb_ratio must be non-negative"),
+    (lambda: aero.rotor_coefficients(solidity=0.1, collective=0.1, inflow=0.05, root_cutout=1.0), ValueError,
+     "root_cutout must lie in [0, 1)"),
+    (lambda: aero.rotor_coefficients(solidity=-0.1, collective=0.1, inflow=0.05), ValueError,
+     "solidity must be positive"),
+    (lambda: aero.rotor_coefficients(solidity=0.1, collective=0.1, inflow=np.inf), ValueError, "inflow must be finite"),
+    (lambda: aero.bemt_inflow([0.5, 1.0], [0.1, 0.1, 0.1], solidity=0.1), ValueError, "shapes do not broadcast"),
+]
+
+
+@pytest.mark.parametrize(("call", "error", "text"), BAD, ids=[b[2][:40] for b in BAD])
+def test_bad_input(call, error, text):
+    with pytest.raises(error) as info:
+        call()
+    assert text in str(info.value)

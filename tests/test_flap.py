@@ -1,0 +1,103 @@
+"""rotorlib.flap: harmonic balance against an independent periodic solution by shooting.
+
+The periodic solution of the linear periodic ODE is found by integrating one
+revolution with scipy's DOP853 (rtol 1e-12) from two unit initial conditions
+and the particular one, then solving (I - Phi) x0 = x_p for the periodic start:
+independent of the harmonic balance, accurate to ~1e-11.
+"""
+
+import itertools
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from rotorlib import aero, flap
+
+BLADE = dict(lock_number=8.0, advance_ratio=0.3, collective=np.radians(9), twist=np.radians(-8),
+             cyclic_cos=np.radians(1.5), cyclic_sin=np.radians(-6))
+
+
+def periodic_by_shooting(blade, psi):
+    def rhs(p, y, forced):
+        c, k, f = blade.coefficients(p)
+        return [y[1], (f if forced else 0.0) - c * y[1] - k * y[0]]
+
+    def run(y0, forced, t_eval=None):
+        return solve_ivp(rhs, (0, 2 * np.pi), y0, args=(forced,), method="DOP853", rtol=1e-12, atol=1e-14,
+                         t_eval=t_eval)
+
+    phi = np.column_stack([run([1.0, 0.0], False).y[:, -1], run([0.0, 1.0], False).y[:, -1]])
+    xp = run([0.0, 0.0], True).y[:, -1]
+    x0 = np.linalg.solve(np.eye(2) - phi, xp)
+    return run(x0, True, t_eval=psi).y[0]
+
+
+@pytest.mark.parametrize("inflow", ["uniform", "drees"])
+def test_harmonic_balance_matches_shooting(inflow):
+    lam = aero.linear_inflow(0.007, 0.3, np.radians(5), model=inflow)
+    blade = flap.FlappingBlade(**BLADE, inflow=lam)
+    psi = np.linspace(0, 2 * np.pi, 181)
+    ref = periodic_by_shooting(blade, psi)
+    hb = blade.harmonic_balance(12)
+    assert np.max(np.abs(hb(psi) - ref)) < 1e-10
+    assert hb.residual < 1e-10
+
+
+def test_harmonic_balance_converges_geometrically():
+    blade = flap.FlappingBlade(**BLADE, inflow=0.04)
+    psi = np.linspace(0, 2 * np.pi, 91)
+    ref = blade.harmonic_balance(16)(psi)
+    errors = [np.max(np.abs(blade.harmonic_balance(n)(psi) - ref)) for n in (1, 2, 3, 4, 5)]
+    assert all(b < a / 3 for a, b in itertools.pairwise(errors))
+
+
+def test_classical_coefficients_are_the_one_harmonic_balance():
+    for inflow in (0.04, aero.linear_inflow(0.007, 0.3, np.radians(5))):
+        blade = flap.FlappingBlade(**BLADE, inflow=inflow)
+        hb = blade.harmonic_balance(1)
+        b0, b1c, b1s = blade.classical_coefficients()
+        assert (b0, b1c, b1s) == pytest.approx((hb.mean, hb.cos[0], hb.sin[0]), abs=1e-14)
+
+
+def test_hover_coning_closed_form():
+    # hover, nu = 1: beta0 = gamma (theta0/8 + theta_tw/10 - lambda/6), no cyclic flapping
+    blade = flap.FlappingBlade(lock_number=6.0, collective=0.15, twist=-0.1, inflow=0.05)
+    hb = blade.harmonic_balance(4)
+    assert hb.mean == pytest.approx(6.0 * (0.15 / 8 - 0.01 - 0.05 / 6), rel=1e-13)
+    assert np.max(np.abs(np.concatenate([hb.cos, hb.sin]))) < 1e-15
+
+
+def test_time_integration_reaches_the_periodic_solution():
+    blade = flap.FlappingBlade(**BLADE, inflow=0.04)
+    psi = np.linspace(0, 2 * np.pi * 30, 30 * 72 + 1)
+    beta, _ = blade.integrate(psi, rtol=1e-12, atol=1e-14)
+    last = psi >= 2 * np.pi * 29
+    # hover-like decay e^{-gamma psi/16}: 29 revs at gamma = 8 leave e^{-91}
+    assert np.max(np.abs(beta[last] - blade.harmonic_balance(12)(psi[last]))) < 1e-9
+
+
+@pytest.mark.parametrize(("gamma", "nu"), [(0.0, 1.0), (8.0, 1.0), (12.0, 1.15), (20.0, 1.0)])
+def test_hover_roots_are_state_matrix_eigenvalues(gamma, nu):
+    eig = np.linalg.eigvals(np.array([[0.0, 1.0], [-nu * nu, -gamma / 8]]))
+    roots = flap.hover_flap_roots(gamma, nu)
+    assert np.sort_complex(roots) == pytest.approx(np.sort_complex(eig), abs=1e-14)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="lock_number must be non-negative"):
+        flap.FlappingBlade(lock_number=-1.0)
+    with pytest.raises(ValueError, match="flap_frequency must be positive"):
+        flap.hover_flap_roots(8.0, 0.0)
+    with pytest.raises(TypeError, match="collective must be a real scalar"):
+        flap.FlappingBlade(lock_number=8.0, collective="8 deg")
+    with pytest.raises(ValueError, match="inflow must be finite"):
+        flap.FlappingBlade(lock_number=8.0, inflow=np.nan)
+    with pytest.raises(ValueError, match="n_harmonics must be a positive integer"):
+        flap.FlappingBlade(lock_number=8.0).harmonic_balance(0)
+    with pytest.raises(ValueError, match="needs flap_frequency = 1"):
+        flap.FlappingBlade(lock_number=8.0, flap_frequency=1.1).classical_coefficients()
+    with pytest.raises(ValueError, match="psi must be an increasing"):
+        flap.FlappingBlade(lock_number=8.0).integrate([0.0, -1.0])
+    with pytest.raises(ValueError, match="no unique periodic solution"):
+        flap.FlappingBlade(lock_number=0.0, flap_frequency=1.0, collective=0.1).harmonic_balance(3)
