@@ -3,7 +3,9 @@
 - :mod:`~rotorlib.aero.momentum`: hover, climb and forward-flight inflow by
   momentum theory, Newton-Raphson on Glauert's equation, linear inflow models;
 - :mod:`~rotorlib.aero.blade_element`: blade element velocities and loads,
-  thrust and power by integration over the disk, blade element momentum theory.
+  thrust and power by integration over the disk, blade element momentum theory;
+- :mod:`~rotorlib.aero.forcing`: the flap forcing of an elastic blade as a sum
+  of separable spanwise x azimuthal terms (Section 1.15).
 
 Everything is importable from ``rotorlib.aero`` directly.
 """
@@ -16,6 +18,7 @@ from .blade_element import (
     section_velocities,
     thrust_coefficient_linear,
 )
+from .forcing import BladeForcing, SeparableTerm, blade_forcing
 from .momentum import (
     INFLOW_MODELS,
     ConvergenceWarning,
@@ -28,9 +31,12 @@ from .momentum import (
 
 __all__ = [
     "INFLOW_MODELS",
+    "BladeForcing",
     "ConvergenceWarning",
     "RotorCoefficients",
+    "SeparableTerm",
     "bemt_inflow",
+    "blade_forcing",
     "climb_inflow",
     "forward_flight_inflow",
     "hover_inflow",

@@ -1,11 +1,8 @@
-"""Every matplotlib call of rotorlib.
-
-Functions take ``ax=None`` (or ``axes``/``fig``) and return what they drew on,
-so notebook cells stay one line and figures can be composed. matplotlib is
-imported here only, and only when a plot is asked for.
-"""
+"""Plots for the vibration chapters (book Sections 1.1-1.9)."""
 
 import numpy as np
+
+from ._base import _axes
 
 __all__ = [
     "beam_mode_explorer",
@@ -14,40 +11,9 @@ __all__ = [
     "free_vibration_explorer",
     "frequency_response",
     "mode_components",
-    "style",
     "time_response",
     "two_dof_explorer",
 ]
-
-#: rcParams for plots that read well on a projector and in the HTML book.
-STYLE = {
-    "figure.figsize": (7.0, 4.0),
-    "figure.dpi": 100,
-    "savefig.dpi": 100,
-    "font.size": 11,
-    "axes.grid": True,
-    "grid.alpha": 0.35,
-    "axes.spines.top": False,
-    "axes.spines.right": False,
-    "lines.linewidth": 1.8,
-    "legend.frameon": False,
-}
-
-
-def style():
-    """Apply the companion's plotting style (:data:`STYLE`) to matplotlib."""
-    import matplotlib as mpl
-
-    mpl.rcParams.update(STYLE)
-
-
-def _axes(ax):
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots()
-    return ax
-
 
 def time_response(t, responses, *, ax=None, xlabel="time t [s]", ylabel="displacement x", title=None):
     """Plot one or more time histories.
@@ -122,7 +88,7 @@ def free_vibration_explorer(fig, *, damping_ratio, natural_frequency=2 * np.pi, 
     Draws into the matplotlib Figure ``fig`` (used by the live sliders and the
     pre-rendered scrubbers of :mod:`rotorlib.widgets`) and returns its Axes.
     """
-    from .vibration import damping_regime, free_response
+    from ..vibration import damping_regime, free_response
 
     ax = fig.add_subplot()
     t = np.linspace(0.0, duration, 600)
@@ -151,7 +117,7 @@ def forced_vibration_explorer(fig, *, damping_ratio, frequency_ratio, beta_max=3
     response from rest to a unit static deflection, x_s sin ωt with x_s = 1,
     against the steady-state amplitude ±D. Returns the two Axes.
     """
-    from .vibration import amplification_factor, forced_response, phase_angle
+    from ..vibration import amplification_factor, forced_response, phase_angle
 
     ax_d, ax_t = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.4]})
     beta = np.linspace(0.0, beta_max, 601)
@@ -213,7 +179,7 @@ def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
 
     Shapes are normalized to unit mean square (see :func:`rotorlib.beams.mode_shape`).
     """
-    from .beams import characteristic_roots, mode_shape
+    from ..beams import characteristic_roots, mode_shape
 
     ax = _axes(ax)
     x = np.linspace(0.0, length, points)
@@ -230,7 +196,7 @@ def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
 
 def beam_mode_explorer(fig, *, boundary, mode):
     """One frame of the beam-mode explorer: shape, nodes and curvature of one mode."""
-    from .beams import characteristic_roots, mode_shape
+    from ..beams import characteristic_roots, mode_shape
 
     ax = fig.add_subplot()
     x = np.linspace(0.0, 1.0, 801)
@@ -258,7 +224,7 @@ def two_dof_explorer(fig, *, mass_ratio, stiffness_ratio, points=1500):
     frequency, with the natural frequencies and the anti-resonance of mass 1
     (ω² = k2/m2) marked.
     """
-    from .vibration import harmonic_response, modal_analysis, two_dof_matrices
+    from ..vibration import harmonic_response, modal_analysis, two_dof_matrices
 
     ax_m, ax_f = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 2]})
     mass, stiffness = two_dof_matrices(1.0, mass_ratio, 1.0, stiffness_ratio)
