@@ -12,6 +12,11 @@ parts:
       - file: chapters/ch01_vibration/03_two_dof
       - file: chapters/ch01_vibration/04_continuous_beam
       - file: chapters/ch01_vibration/05_lagrange_modal
+      - file: chapters/ch01_aerodynamics/06_momentum_theory
+      - file: chapters/ch01_aerodynamics/07_blade_element
+      - file: chapters/ch01_aerodynamics/08_flapping_blade
+      - file: chapters/ch01_aerodynamics/09_elastic_blade
   - caption: Back matter
     chapters:
+      - file: book/errata
       - file: book/bibliography
