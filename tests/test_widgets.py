@@ -1,0 +1,32 @@
+"""The explorers: live sliders and pre-rendered scrubbers are built as documented."""
+
+import ipywidgets
+
+import rotorlib as rl
+
+
+def _draw(fig, *, a, b=0):
+    fig.add_subplot().set_title(f"{a} {b}")
+
+
+def test_scrubber_one_parameter():
+    box = rl.widgets.scrubber(_draw, figsize=(2, 1), dpi=20, a=[1, 2, 3])
+    slider, stack = box.children
+    assert isinstance(slider, ipywidgets.SelectionSlider) and [o[0] for o in slider.options] == ["1", "2", "3"]
+    assert isinstance(stack, ipywidgets.Stack) and len(stack.children) == 3
+    assert all('src="data:image/png;base64,' in c.value for c in stack.children)
+    assert 'alt="a = 2"' in stack.children[1].value
+
+
+def test_scrubber_two_parameters_nests_stacks():
+    box = rl.widgets.scrubber(_draw, figsize=(2, 1), dpi=20, a=[1, 2], b=[0.5, 0.25, 0.125])
+    s_a, s_b, outer = box.children
+    assert [s.description for s in (s_a, s_b)] == ["a", "b"]
+    assert len(outer.children) == 2 and all(len(inner.children) == 3 for inner in outer.children)
+    assert 'alt="a = 2, b = 0.125"' in outer.children[1].children[2].value
+
+
+def test_live_builds_sliders():
+    w = rl.widgets.live(_draw, a=(0.0, 1.0, 0.1), b=[1, 2])
+    kinds = {c.description: type(c).__name__ for c in w.children[:-1]}
+    assert kinds == {"a": "FloatSlider", "b": "SelectionSlider"}
