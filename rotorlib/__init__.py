@@ -32,7 +32,7 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("aero", "beams", "flap", "plotting", "results", "vibration", "widgets")
+_SUBMODULES = ("aero", "beams", "fem", "flap", "plotting", "results", "vibration", "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 
 

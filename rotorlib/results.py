@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["FrequencyResponse", "InflowSolution", "LinearInflow", "ModalAnalysis", "PeriodicResponse"]
+__all__ = ["BeamModes", "FrequencyResponse", "InflowSolution", "LinearInflow", "ModalAnalysis", "PeriodicResponse"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -176,3 +176,37 @@ class PeriodicResponse:
         if derivative == 2:
             return (-np.cos(phase) * n**2) @ self.cos + (-np.sin(phase) * n**2) @ self.sin
         raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class BeamModes:
+    r"""Natural frequencies and mode shapes of a rotating beam at one speed.
+
+    Attributes
+    ----------
+    speed : float
+        λ = Ω sqrt(m0 L⁴/EI0).
+    frequencies : ndarray, shape (n_modes,)
+        ω̄ = ω sqrt(m0 L⁴/EI0), ascending.
+    per_rev : ndarray, shape (n_modes,)
+        ω/Ω = ω̄/λ (inf at λ = 0).
+    x : ndarray, shape (n_points,)
+        ξ = x/L where the shapes are given.
+    shapes : ndarray, shape (n_points, n_modes)
+        Mode shapes, unit maximum, positive tip deflection.
+    vectors : ndarray, shape (n_dof, n_modes)
+        The same modes as finite-element vectors (free degrees of freedom).
+    """
+
+    speed: float
+    frequencies: np.ndarray
+    per_rev: np.ndarray
+    x: np.ndarray
+    shapes: np.ndarray
+    vectors: np.ndarray
+
+    def plot(self, ax=None):
+        """Plot the mode shapes against x/L."""
+        from . import plotting
+
+        return plotting.beam_mode_shapes(self, ax=ax)
