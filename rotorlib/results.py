@@ -9,7 +9,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["BeamModes", "FrequencyResponse", "InflowSolution", "LinearInflow", "ModalAnalysis", "PeriodicResponse"]
+__all__ = [
+    "BeamModes",
+    "CampbellDiagram",
+    "FrequencyResponse",
+    "InflowSolution",
+    "LinearInflow",
+    "ModalAnalysis",
+    "PeriodicResponse",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -210,3 +218,51 @@ class BeamModes:
         from . import plotting
 
         return plotting.beam_mode_shapes(self, ax=ax)
+
+
+@dataclass(frozen=True, eq=False)
+class CampbellDiagram:
+    r"""Rotating frequencies against rotor speed, one column per tracked mode.
+
+    Attributes
+    ----------
+    speeds : ndarray, shape (n_speeds,)
+        λ.
+    frequencies : ndarray, shape (n_speeds, n_modes)
+        ω̄ of each tracked mode.
+    correlation : ndarray, shape (n_speeds, n_modes)
+        MAC between a mode and its match at the previous speed (1 at the first);
+        values well below 1 flag a step too large to track reliably.
+    """
+
+    speeds: np.ndarray
+    frequencies: np.ndarray
+    correlation: np.ndarray
+
+    @property
+    def per_rev(self):
+        """ndarray: frequencies over speed (ω/Ω); inf at λ = 0."""
+        with np.errstate(divide="ignore"):
+            return self.frequencies / self.speeds[:, None]
+
+    def crossings(self, harmonics=range(1, 11)):
+        """Speeds where a mode crosses an nP line ω̄ = nλ, by linear interpolation.
+
+        Returns a list of ``(mode, n, speed, frequency)`` (mode 1-based).
+        """
+        out = []
+        for n in harmonics:
+            gap = self.frequencies - n * self.speeds[:, None]
+            for j in range(gap.shape[1]):
+                idx = np.flatnonzero(np.sign(gap[:-1, j]) * np.sign(gap[1:, j]) < 0)
+                for i in idx:
+                    f = gap[i, j] / (gap[i, j] - gap[i + 1, j])
+                    s = self.speeds[i] + f * (self.speeds[i + 1] - self.speeds[i])
+                    out.append((j + 1, n, float(s), float(n * s)))
+        return out
+
+    def plot(self, ax=None, *, harmonics=range(1, 11)):
+        """Campbell diagram with the 1P..nP lines and their crossings marked."""
+        from . import plotting
+
+        return plotting.campbell_diagram(self, ax=ax, harmonics=harmonics)

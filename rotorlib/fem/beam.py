@@ -36,6 +36,8 @@ Ganguli & Panchore (2016), Sections 2.9-2.13, Eqs. (2.28)-(2.50).
 Hodges & Rutkowski (1981); Wright, Smith, Thresher & Wang (1982).
 """
 
+from functools import lru_cache
+
 import numpy as np
 from scipy import sparse
 from scipy.linalg import eigh
@@ -221,10 +223,14 @@ class RotatingBeam:
 
     # -- modes ------------------------------------------------------------------------------------
     def _eigen(self, speed, n_modes):
-        k, m = self.stiffness_matrix(speed), self._global["mass"]
         if self.n_dof <= _DENSE_LIMIT:
-            _, vecs = eigh(k.toarray(), m.toarray(), subset_by_index=[0, n_modes - 1])
+            if not hasattr(self, "_dense"):
+                self._dense = {key: mat.toarray() for key, mat in self._global.items()}
+            d = self._dense
+            k = d["bending"] + speed**2 * d["centrifugal"]
+            _, vecs = eigh(k, d["mass"], subset_by_index=[0, n_modes - 1])
         else:
+            k, m = self.stiffness_matrix(speed), self._global["mass"]
             _, vecs = eigsh(k.tocsc(), k=n_modes, M=m.tocsc(), sigma=-1.0, which="LM")
         return self._rayleigh(vecs, speed), vecs
 
@@ -241,6 +247,15 @@ class RotatingBeam:
             + speed**2 * np.einsum("eq,eqn->n", q["jac"] * q["g"], w1**2)
         kinetic = np.einsum("eq,eqn->n", q["jac"] * q["m"], w0**2)
         return strain / kinetic
+
+    def frequencies(self, speed, n_modes=5):
+        """ω̄ of the first ``n_modes`` modes at speed λ, ascending (no mode shapes: faster)."""
+        speed = _speed(speed)
+        n_modes = _v.positive_int(n_modes, "n_modes")
+        if n_modes > self.n_dof:
+            raise ValueError(f"n_modes = {n_modes} exceeds the {self.n_dof} degrees of freedom of this model")
+        lam, _ = self._eigen(speed, n_modes)
+        return np.sqrt(np.maximum(np.sort(lam), 0.0))
 
     def modes(self, speed, n_modes=5, *, points=201):
         r"""Natural frequencies and mode shapes at nondimensional speed λ.
@@ -311,9 +326,16 @@ def uniform_beam_frequencies(speed, n_modes=5, *, n_elements=None, root="clamped
     speeds = _v.nonnegative(_v.as_float_array(speed, "speed"), "speed")
     if np.ndim(speeds) > 1:
         raise ValueError(f"speed must be a scalar or a 1-D array, got shape {np.shape(speeds)}")
+    root, hub = _root(root), _hub(hub_offset)
     if n_elements is None:
-        beam = RotatingBeam.uniform(root=root, hub_offset=hub_offset)
+        beam = _uniform_model(DEFAULT_ELEMENTS, DEFAULT_ORDER, root, hub)
     else:
-        beam = RotatingBeam.uniform(n_elements=n_elements, order=3, root=root, hub_offset=hub_offset)
-    out = np.array([beam.modes(float(s), n_modes, points=2).frequencies for s in np.atleast_1d(speeds)])
+        beam = _uniform_model(_v.positive_int(n_elements, "n_elements"), 3, root, hub)
+    out = np.array([beam.frequencies(float(s), n_modes) for s in np.atleast_1d(speeds)])
     return out[0] if np.ndim(speeds) == 0 else out
+
+
+@lru_cache(maxsize=16)
+def _uniform_model(n_elements, order, root, hub):
+    """Uniform models reused across calls (their matrices do not change)."""
+    return RotatingBeam.uniform(n_elements=n_elements, order=order, root=root, hub_offset=hub)

@@ -8,6 +8,7 @@ functions draw one frame for :mod:`rotorlib.widgets`.
 
 from ._base import STYLE, style
 from .aero import FLAP_EXPLORER_CONTROLS, disk_map, flap_explorer, inflow_explorer
+from .fem import beam_mode_shapes, campbell_diagram, rotating_beam_explorer
 from .vibration import (
     beam_mode_explorer,
     beam_modes,
@@ -23,7 +24,9 @@ __all__ = [
     "FLAP_EXPLORER_CONTROLS",
     "STYLE",
     "beam_mode_explorer",
+    "beam_mode_shapes",
     "beam_modes",
+    "campbell_diagram",
     "disk_map",
     "flap_explorer",
     "forced_vibration_explorer",
@@ -31,6 +34,7 @@ __all__ = [
     "frequency_response",
     "inflow_explorer",
     "mode_components",
+    "rotating_beam_explorer",
     "style",
     "time_response",
     "two_dof_explorer",

@@ -1,0 +1,66 @@
+r"""Campbell diagram: rotating frequencies against rotor speed, tracked by mode (book Section 5.2, Fig. 5.1).
+
+Frequencies are computed at each speed and followed from one speed to the next
+by the correlation of their mode shapes (the mass-weighted modal assurance
+criterion, :math:`\mathrm{MAC}_{ij} = (\phi_i^TM\phi_j)^2/(\phi_i^TM\phi_i\,\phi_j^TM\phi_j)`),
+matched one-to-one by the Hungarian algorithm, not by sorting: curves that
+approach each other keep their identity.
+"""
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from .. import _validation as _v
+from ..results import CampbellDiagram
+
+__all__ = ["campbell"]
+
+
+def campbell(beam, speeds, n_modes=5):
+    """Frequencies of ``beam`` at each of ``speeds``, tracked mode by mode.
+
+    Parameters
+    ----------
+    beam : RotatingBeam
+    speeds : array_like, shape (n_speeds,)
+        Increasing nondimensional speeds λ ≥ 0.
+    n_modes : int
+        Modes to track (two more are computed to follow modes that swap order).
+
+    Returns
+    -------
+    CampbellDiagram
+        ``.frequencies`` (n_speeds, n_modes) of ω̄; ``.plot(harmonics=...)``.
+
+    Examples
+    --------
+    >>> from rotorlib.fem import RotatingBeam
+    >>> c = campbell(RotatingBeam.uniform(), [0.0, 6.0, 12.0], 2)
+    >>> [round(float(w), 4) for w in c.frequencies[-1]]
+    [13.1702, 37.6031]
+    """
+    speeds = _v.nonnegative(_v.as_float_array(speeds, "speeds"), "speeds")
+    if speeds.ndim != 1 or speeds.size < 2 or np.any(np.diff(speeds) <= 0):
+        raise ValueError("speeds must be an increasing 1-D array of at least two speeds")
+    n_modes = _v.positive_int(n_modes, "n_modes")
+    n_calc = min(n_modes + 2, beam.n_dof)
+    if n_modes > n_calc:
+        raise ValueError(f"n_modes = {n_modes} exceeds the {beam.n_dof} degrees of freedom of this model")
+    mass = beam.mass_matrix()
+    freqs = np.empty((speeds.size, n_modes))
+    correlation = np.ones((speeds.size, n_modes))
+    previous = None
+    for i, speed in enumerate(speeds):
+        modes = beam.modes(float(speed), n_calc, points=2)
+        vecs = modes.vectors
+        if previous is None:
+            pick = np.arange(n_modes)
+        else:
+            cross = previous.T @ (mass @ vecs)
+            norms = np.outer(np.einsum("ij,ij->j", previous, mass @ previous), np.einsum("ij,ij->j", vecs, mass @ vecs))
+            mac = cross**2 / norms
+            _, pick = linear_sum_assignment(-mac)
+            correlation[i] = mac[np.arange(n_modes), pick]
+        freqs[i] = modes.frequencies[pick]
+        previous = vecs[:, pick]
+    return CampbellDiagram(speeds=speeds, frequencies=freqs, correlation=correlation)
