@@ -93,7 +93,7 @@ def rotating_beam():
     def baseline():
         return _book_cubic_frequencies(12.0)
 
-    def check():  # default is the more accurate one: the difference is the book's error, ~6e-9 on mode 5
+    def check():  # default is the more accurate one: the difference is the book approach's error
         return np.max(np.abs(baseline() / candidate() - 1))
 
     return candidate, baseline, check

@@ -1,7 +1,8 @@
 """The rotating beam by finite elements, against an independent high-precision oracle.
 
 Oracle: the Frobenius power-series solution of Wright et al. (1982), evaluated
-at 40 digits with mpmath (tests/oracles/frobenius.py). Published 4-5 digit
+at 40 digits with mpmath (rotorlib.fem.series, which shares no code with the
+finite elements). Published 4-5 digit
 values: Wright et al. (1982) and Hodges & Rutkowski (1981), as quoted in the
 issue and the book's Table 5.2 comparison.
 """
@@ -11,7 +12,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.polynomial import Polynomial as P
-from oracles import frobenius
 
 from rotorlib import fem
 from rotorlib.fem import basis
@@ -25,7 +25,7 @@ def oracle():
         key = (speed, root, hub)
         if key not in cache:
             guess = fem.RotatingBeam.uniform(root=root, hub_offset=hub).modes(speed, 5).frequencies
-            cache[key] = np.array(frobenius.frequencies(guess, speed, root=root, hub=hub))
+            cache[key] = np.array(fem.frobenius_frequencies(guess, speed, root=root, hub_offset=hub))
         return cache[key]
 
     return get
@@ -172,3 +172,25 @@ def test_bad_input(call, error, text):
     with pytest.raises(error) as info:
         call()
     assert text in str(info.value)
+
+
+def test_campbell_tracks_modes_and_finds_crossings():
+    beam = fem.RotatingBeam.uniform()
+    speeds = np.linspace(0.0, 12.0, 61)
+    c = fem.campbell(beam, speeds, 5)
+    assert c.frequencies[-1] == pytest.approx(fem.uniform_beam_frequencies(12.0, 5), rel=1e-12)
+    assert c.correlation.min() > 0.99
+    # mode 2 crosses 3P where w2(lam) = 3 lam: check against a root found on the frequency itself
+    from scipy.optimize import brentq
+
+    (speed,) = [s for mode, n, s, _ in c.crossings([3]) if mode == 2]
+    exact = brentq(lambda s: fem.uniform_beam_frequencies(s, 2)[1] - 3 * s, 5.0, 12.0, xtol=1e-12)
+    assert speed == pytest.approx(exact, abs=2e-3)   # linear interpolation on a 0.2 grid
+
+
+def test_campbell_bad_input():
+    beam = fem.RotatingBeam.uniform()
+    with pytest.raises(ValueError, match="speeds must be an increasing"):
+        fem.campbell(beam, [3.0, 1.0], 2)
+    with pytest.raises(ValueError, match="speeds must be non-negative"):
+        fem.campbell(beam, [-1.0, 1.0], 2)

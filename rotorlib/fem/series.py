@@ -1,4 +1,4 @@
-"""High-precision oracle: natural frequencies of a uniform rotating beam by power series.
+"""Uniform rotating beam frequencies to 30+ digits by power series: an independent check of the finite elements.
 
 The Frobenius (power-series) method of Wright, Smith, Thresher & Wang (1982):
 for a uniform beam of length L spinning at Omega with hub offset e, in the
@@ -16,19 +16,25 @@ with the recurrence (from the xi^n coefficient)
 G = g0 + g1 xi + g2 xi^2. The root conditions fix two of a0..a3 (clamped:
 a0 = a1 = 0; hinged: a0 = a2 = 0); the free tip needs w''(1) = w'''(1) = 0
 (G(1) = 0). The frequencies are the zeros of the 2x2 determinant, found with
-mpmath at 40 digits. Independent of rotorlib's finite elements.
+mpmath at 40 digits. Independent of the finite elements: the tests and the
+chapter notebook use it as the reference. mpmath is imported on first use.
 
 Reference: Wright, A. D., Smith, C. E., Thresher, R. W., Wang, J. L. C.,
 "Vibration modes of centrifugally stiffened beams", J. Appl. Mech. 49 (1982) 197-202.
 """
 
-import mpmath as mp
+__all__ = ["frobenius_frequencies"]
 
-mp.mp.dps = 40
+
+def _mp():
+    import mpmath
+
+    return mpmath
 
 
 def _tip(wbar2, g, start, terms):
     """w''(1), w'''(1) of the series solution with the given a0..a3."""
+    mp = _mp()
     g0, g1, g2 = g
     a = list(start) + [mp.mpf(0)] * terms
     for n in range(terms):
@@ -39,11 +45,12 @@ def _tip(wbar2, g, start, terms):
     return d2, d3
 
 
-def characteristic(wbar, speed, root="clamped", hub=0.0, terms=None):
+def _characteristic(wbar, speed, root, hub):
+    mp = _mp()
     lam2 = mp.mpf(speed) ** 2
     ebar = mp.mpf(hub) / (1 - mp.mpf(hub))
     g = (lam2 * (ebar + mp.mpf(1) / 2), -lam2 * ebar, -lam2 / 2)
-    terms = terms or int(60 + 4 * float(abs(wbar)) ** 0.5 + 2 * float(speed))
+    terms = int(60 + 4 * float(abs(wbar)) ** 0.5 + 2 * float(speed))
     w2 = mp.mpf(wbar) ** 2
     zero, one = mp.mpf(0), mp.mpf(1)
     starts = [(zero, zero, one, zero), (zero, zero, zero, one)] if root == "clamped" else \
@@ -52,11 +59,37 @@ def characteristic(wbar, speed, root="clamped", hub=0.0, terms=None):
     return p2 * q3 - p3 * q2
 
 
-def frequencies(guesses, speed, root="clamped", hub=0.0):
-    """Refine approximate frequencies ``guesses`` (wbar) to 40 digits; returns floats."""
-    out = []
-    for w0 in guesses:
-        w = mp.findroot(lambda x: characteristic(x, speed, root, hub), mp.mpf(w0) * (1 + mp.mpf(1e-7)),
-                        solver="secant", tol=mp.mpf(10) ** -30, maxsteps=100)
-        out.append(float(w))
+def frobenius_frequencies(guesses, speed, *, root="clamped", hub_offset=0.0):
+    r"""Refine approximate frequencies ``guesses`` (ω̄) of a uniform rotating beam to ~30 digits.
+
+    Parameters
+    ----------
+    guesses : sequence of float
+        Starting values, e.g. from :func:`~rotorlib.fem.uniform_beam_frequencies`;
+        each converges to the nearest root of the characteristic determinant.
+    speed : float
+        λ = Ω sqrt(mL⁴/EI).
+    root : {"clamped", "hinged"}
+    hub_offset : float
+        e/R in [0, 1).
+
+    Returns
+    -------
+    list of float
+
+    Examples
+    --------
+    >>> [round(w, 10) for w in frobenius_frequencies([3.5, 22.0], 0.0)]
+    [3.5160152685, 22.0344915647]
+    """
+    from .beam import _hub, _root, _speed
+
+    mp = _mp()
+    speed, root, hub = _speed(speed), _root(root), _hub(hub_offset)
+    with mp.workdps(40):
+        out = []
+        for w0 in guesses:
+            w = mp.findroot(lambda x: _characteristic(x, speed, root, hub), mp.mpf(w0) * (1 + mp.mpf(1e-7)),
+                            solver="secant", tol=mp.mpf(10) ** -30, maxsteps=100)
+            out.append(float(w))
     return out
