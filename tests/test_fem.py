@@ -180,11 +180,11 @@ def test_campbell_tracks_modes_and_finds_crossings():
     c = fem.campbell(beam, speeds, 5)
     assert c.frequencies[-1] == pytest.approx(fem.uniform_beam_frequencies(12.0, 5), rel=1e-12)
     assert c.correlation.min() > 0.99
-    # mode 2 crosses 3P where w2(lam) = 3 lam: check against a root found on the frequency itself
+    # mode 2 crosses 4P where w2(lam) = 4 lam: check against a root found on the frequency itself
     from scipy.optimize import brentq
 
-    (speed,) = [s for mode, n, s, _ in c.crossings([3]) if mode == 2]
-    exact = brentq(lambda s: fem.uniform_beam_frequencies(s, 2)[1] - 3 * s, 5.0, 12.0, xtol=1e-12)
+    (speed,) = [s for mode, n, s, _ in c.crossings([4]) if mode == 2]
+    exact = brentq(lambda s: fem.uniform_beam_frequencies(s, 2)[1] - 4 * s, 5.0, 10.0, xtol=1e-12)
     assert speed == pytest.approx(exact, abs=2e-3)   # linear interpolation on a 0.2 grid
 
 
