@@ -16,6 +16,9 @@ parts:
       - file: chapters/ch01_aerodynamics/07_blade_element
       - file: chapters/ch01_aerodynamics/08_flapping_blade
       - file: chapters/ch01_aerodynamics/09_elastic_blade
+  - caption: "Chapter 2: Finite elements in space"
+    chapters:
+      - file: chapters/ch02_fem/13_rotating_beam
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -51,7 +51,7 @@ __all__ = ["ROOTS", "RotatingBeam", "uniform_beam_frequencies"]
 
 #: Root conditions: "clamped" (hingeless, w = w' = 0) or "hinged" (articulated, w = 0).
 ROOTS = ("clamped", "hinged")
-DEFAULT_ELEMENTS, DEFAULT_ORDER = 4, 11      # 4 elements of order 11: 34 free degrees of freedom
+DEFAULT_ELEMENTS, DEFAULT_ORDER = 4, 11      # 4 elements of order 11: 40 free degrees of freedom (clamped)
 _DENSE_LIMIT = 600
 _G_POINTS = 24
 
