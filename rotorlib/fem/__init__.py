@@ -4,13 +4,28 @@
 - :mod:`~rotorlib.fem.beam`: the rotating beam (mass, bending and centrifugal
   stiffness), its modes, and the frequencies of a uniform beam;
 - :mod:`~rotorlib.fem.campbell`: frequencies against speed, tracked by mode;
+- :mod:`~rotorlib.fem.aero`: aerodynamic load vectors and motion-dependent
+  matrices, and the modal reduction to a few periodic-coefficient equations;
 - :mod:`~rotorlib.fem.series`: the same frequencies to 30 digits by the
   Frobenius power series (Wright et al. 1982), an independent check.
 """
 
+from .aero import AeroMatrices, ReducedRotorModel, aero_matrices, aero_scale, reduce
 from .basis import hermite_cubic
 from .beam import ROOTS, RotatingBeam, uniform_beam_frequencies
 from .campbell import campbell
 from .series import frobenius_frequencies
 
-__all__ = ["ROOTS", "RotatingBeam", "campbell", "frobenius_frequencies", "hermite_cubic", "uniform_beam_frequencies"]
+__all__ = [
+    "ROOTS",
+    "AeroMatrices",
+    "ReducedRotorModel",
+    "RotatingBeam",
+    "aero_matrices",
+    "aero_scale",
+    "campbell",
+    "frobenius_frequencies",
+    "hermite_cubic",
+    "reduce",
+    "uniform_beam_frequencies",
+]

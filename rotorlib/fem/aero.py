@@ -1,0 +1,198 @@
+r"""Aerodynamic loads in finite-element form and modal reduction (book Section 2.14).
+
+The separable forcing of Section 1.15 (:func:`rotorlib.aero.blade_forcing`),
+:math:`F = \sum_p r^pA_p(\psi) + \bar w^*\sum_p r^pB_p(\psi) + \bar w'\sum_p r^pC_p(\psi)`,
+becomes, with :math:`w = Nq` on the elements (Eqs. (2.53)-(2.57)),
+
+.. math::
+    Q_p = \int_0^1 N^T r^p\,d\xi, \qquad
+    C_{a,p} = \frac LR\int_0^1 r^p N^TN\,d\xi, \qquad
+    D_{a,p} = \int_0^1 r^p N^TN'\,d\xi,
+
+a load vector per term and motion-dependent damping and stiffness matrices,
+with :math:`r = e/R + (L/R)\xi` the radius over R. (The deflection q is in units
+of L, so :math:`\bar w^* = (L/R)w^*` and :math:`\bar w' = w'`.) In the
+nondimensional time ψ the blade equation is
+
+.. math::
+    \lambda^2Mq^{**} + K(\lambda)q = s\left[Q(\psi) + C_a(\psi)q^* + D_a(\psi)q\right],
+
+where s (:func:`aero_scale`) is the ratio of the aerodynamic load unit
+:math:`\tfrac12\rho ca(\Omega R)^2` to the structural one. With q = Φf over a
+few modes (Eqs. (2.58)-(2.61)) it becomes
+
+.. math::
+    A\,f^{**} + B(\psi)f^* + C(\psi)f = D(\psi),
+
+:math:`A = \lambda^2\Phi^TM\Phi`, :math:`B = -s\,\Phi^TC_a\Phi`,
+:math:`C = \Phi^TK\Phi - s\,\Phi^TD_a\Phi`, :math:`D = s\,\Phi^TQ`: a small
+system with periodic coefficients, the input of Chapters 3 and 4.
+
+References
+----------
+Ganguli & Panchore (2016), Section 2.14, Eqs. (2.52)-(2.61).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _validation as _v
+
+__all__ = ["AeroMatrices", "ReducedRotorModel", "aero_matrices", "aero_scale", "reduce"]
+
+
+def aero_scale(lock_number, speed, hub_offset=0.0):
+    r"""The factor s for a uniform blade: :math:`s = \gamma\lambda^2\,\frac{1 - h^3}{6(1 - h)}`, h = e/R.
+
+    From :math:`\tfrac12\rho ca\,\Omega^2R^2L^3/EI` with the Lock number
+    :math:`\gamma = \rho acR^4/I` and the flap inertia about the rotor axis
+    :math:`I = m(R^3 - e^3)/3`.
+
+    Examples
+    --------
+    >>> aero_scale(6.0, 2.0)
+    4.0
+    """
+    gamma = _v.nonnegative(_v.finite_scalar(lock_number, "lock_number"), "lock_number")
+    lam = _v.nonnegative(_v.finite_scalar(speed, "speed"), "speed")
+    h = _v.nonnegative(_v.finite_scalar(hub_offset, "hub_offset"), "hub_offset")
+    if h >= 1:
+        raise ValueError(f"hub_offset must lie in [0, 1), got {h!r}")
+    return gamma * lam * lam * (1.0 - h**3) / (6.0 * (1.0 - h))
+
+
+@dataclass(frozen=True, eq=False)
+class AeroMatrices:
+    """Finite-element forms of each separable forcing term.
+
+    Attributes
+    ----------
+    loads : list of (SeparableTerm, ndarray (n_dof,))
+        Q_p for each load term.
+    damping : list of (SeparableTerm, ndarray (n_dof, n_dof))
+        C_a,p for each term multiplying the blade velocity.
+    stiffness : list of (SeparableTerm, ndarray (n_dof, n_dof))
+        D_a,p for each term multiplying the slope.
+    """
+
+    loads: list
+    damping: list
+    stiffness: list
+
+    def at(self, psi):
+        """Q(ψ), C_a(ψ), D_a(ψ) summed over the terms at one azimuth."""
+        psi = _v.finite_scalar(psi, "psi")
+        q = sum(float(t.azimuthal(psi)) * v for t, v in self.loads)
+        c = sum(float(t.azimuthal(psi)) * m for t, m in self.damping)
+        d = sum(float(t.azimuthal(psi)) * m for t, m in self.stiffness)
+        return q, c, d
+
+
+def aero_matrices(beam, forcing):
+    """Load vectors and motion-dependent matrices of ``forcing`` on ``beam``'s elements.
+
+    Parameters
+    ----------
+    beam : RotatingBeam
+    forcing : BladeForcing
+        From :func:`rotorlib.aero.blade_forcing`.
+
+    Returns
+    -------
+    AeroMatrices (free degrees of freedom)
+    """
+    q = beam._quad
+    hub = beam.hub_offset
+    ratio = 1.0 - hub                                     # L/R
+    radius = hub + ratio * q["x"]                         # r = x/R at the Gauss points, (E, Q)
+    out = {"1": [], "rate": [], "slope": []}
+    for term in forcing.terms:
+        weight = q["jac"] * radius**term.power
+        if term.multiplies == "1":
+            local = np.einsum("eq,eqa->ea", weight, q["n0"])
+            out["1"].append((term, _vector(beam, local)))
+        elif term.multiplies == "rate":
+            local = ratio * np.einsum("eq,eqa,eqb->eab", weight, q["n0"], q["n0"])
+            out["rate"].append((term, beam._scatter(local).toarray()))
+        else:
+            local = np.einsum("eq,eqa,eqb->eab", weight, q["n0"], q["n1"])
+            out["slope"].append((term, beam._scatter(local).toarray()))
+    return AeroMatrices(loads=out["1"], damping=out["rate"], stiffness=out["slope"])
+
+
+def _vector(beam, local):
+    full = np.zeros(beam.n_total)
+    np.add.at(full, beam._dofs, local)
+    return full[beam._free]
+
+
+@dataclass(frozen=True, eq=False)
+class ReducedRotorModel:
+    r"""The modal blade equation :math:`A f^{**} + B(\psi)f^* + C(\psi)f = D(\psi)` (Eq. (2.61)).
+
+    Attributes
+    ----------
+    modes : ndarray, shape (n_dof, n_modes)
+        Φ, the mode vectors used.
+    mass : ndarray, shape (n_modes, n_modes)
+        A = λ² ΦᵀMΦ.
+    structural_stiffness : ndarray, shape (n_modes, n_modes)
+        ΦᵀK(λ)Φ.
+    scale : float
+        s, the aerodynamic load factor.
+    """
+
+    modes: np.ndarray
+    mass: np.ndarray
+    structural_stiffness: np.ndarray
+    scale: float
+    _damping: list
+    _stiffness: list
+    _loads: list
+
+    def coefficients(self, psi):
+        """A, B(ψ), C(ψ), D(ψ) at one azimuth ψ (rad)."""
+        psi = _v.finite_scalar(psi, "psi")
+        n = self.mass.shape[0]
+        b = np.zeros((n, n))
+        c = self.structural_stiffness.copy()
+        d = np.zeros(n)
+        for t, m in self._damping:
+            b -= self.scale * float(t.azimuthal(psi)) * m
+        for t, m in self._stiffness:
+            c -= self.scale * float(t.azimuthal(psi)) * m
+        for t, v in self._loads:
+            d += self.scale * float(t.azimuthal(psi)) * v
+        return self.mass, b, c, d
+
+
+def reduce(beam, forcing, *, speed, n_modes, scale):
+    """Modal reduction of the blade equation to ``n_modes`` modes at speed λ (Eqs. (2.58)-(2.61)).
+
+    Parameters
+    ----------
+    beam : RotatingBeam
+    forcing : BladeForcing
+    speed : float
+        λ.
+    n_modes : int
+    scale : float
+        s (:func:`aero_scale` for a uniform blade), ≥ 0.
+
+    Returns
+    -------
+    ReducedRotorModel
+    """
+    speed = _v.nonnegative(_v.finite_scalar(speed, "speed"), "speed")
+    scale = _v.nonnegative(_v.finite_scalar(scale, "scale"), "scale")
+    phi = beam.modes(speed, n_modes, points=2).vectors
+    mats = aero_matrices(beam, forcing)
+    mass = speed**2 * (phi.T @ (beam.mass_matrix() @ phi))
+    stiff = phi.T @ (beam.stiffness_matrix(speed) @ phi)
+    return ReducedRotorModel(
+        modes=phi, mass=mass, structural_stiffness=stiff, scale=scale,
+        _damping=[(t, phi.T @ m @ phi) for t, m in mats.damping],
+        _stiffness=[(t, phi.T @ m @ phi) for t, m in mats.stiffness],
+        _loads=[(t, phi.T @ v) for t, v in mats.loads],
+    )
