@@ -18,7 +18,7 @@ parts:
       - file: chapters/ch01_aerodynamics/09_elastic_blade
   - caption: "Chapter 2: Finite elements in space"
     chapters:
-      - file: chapters/ch02_fem/13_rotating_beam
+      - file: chapters/ch02_fem/12_rotating_beam
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -1,5 +1,7 @@
 """Finite elements in space (book Chapter 2).
 
+- :mod:`~rotorlib.fem.bar`: the bar under axial load, by Galerkin's method and
+  by linear elements, and its exact solution;
 - :mod:`~rotorlib.fem.basis`: cubic Hermite and hierarchical high-order beam shape functions;
 - :mod:`~rotorlib.fem.beam`: the rotating beam (mass, bending and centrifugal
   stiffness), its modes, and the frequencies of a uniform beam;
@@ -11,6 +13,7 @@
 """
 
 from .aero import AeroMatrices, ReducedRotorModel, aero_matrices, aero_scale, reduce
+from .bar import BarSolution, bar_exact, bar_fe, bar_galerkin
 from .basis import hermite_cubic
 from .beam import ROOTS, RotatingBeam, uniform_beam_frequencies
 from .campbell import campbell
@@ -19,10 +22,14 @@ from .series import frobenius_frequencies
 __all__ = [
     "ROOTS",
     "AeroMatrices",
+    "BarSolution",
     "ReducedRotorModel",
     "RotatingBeam",
     "aero_matrices",
     "aero_scale",
+    "bar_exact",
+    "bar_fe",
+    "bar_galerkin",
     "campbell",
     "frobenius_frequencies",
     "hermite_cubic",

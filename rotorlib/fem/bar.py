@@ -1,0 +1,161 @@
+r"""The bar under distributed axial load: strong form, weak form, Galerkin and finite elements (book Sections 2.2-2.5).
+
+:math:`EA\,u'' + f(x) = 0` on [0, L] with u(0) = 0 and EA u'(L) = 0
+(Eqs. (2.1)-(2.3), the load f acting along +x). The weak form (Eq. (2.5))
+
+.. math:: \int_0^L EA\,u'v'\,dx = \int_0^L f\,v\,dx \quad\text{for all } v,\ v(0) = 0,
+
+is solved with a global basis (Galerkin's method) or with linear elements.
+The exact solution is :math:`u(x) = \frac1{EA}\int_0^L f(t)\min(x, t)\,dt`
+(the Green's function of the problem).
+
+References
+----------
+Ganguli & Panchore (2016), Sections 2.2-2.5, Eqs. (2.1)-(2.14); Hutton (2005), Chapters 2 and 5.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _validation as _v
+
+__all__ = ["BarSolution", "bar_exact", "bar_fe", "bar_galerkin"]
+
+_POINTS = 40
+
+
+def _inputs(load, length, axial_stiffness):
+    if not callable(load):
+        raise TypeError(f"load must be a function f(x) of position, got {load!r}")
+    return (_v.positive(_v.finite_scalar(length, "length"), "length"),
+            _v.positive(_v.finite_scalar(axial_stiffness, "axial_stiffness"), "axial_stiffness"))
+
+
+def _gauss(lo, hi, n=_POINTS):
+    t, w = np.polynomial.legendre.leggauss(n)
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    return (0.5 * (hi - lo)[..., None] * (t + 1.0) + lo[..., None]), 0.5 * (hi - lo)[..., None] * w
+
+
+def bar_exact(x, load, *, length=1.0, axial_stiffness=1.0):
+    r"""Exact displacement :math:`u(x) = \frac1{EA}\left[\int_0^x t f(t)\,dt + x\int_x^L f(t)\,dt\right]`.
+
+    The integrals use 40-point Gauss-Legendre rules on [0, x] and [x, L]: exact
+    for polynomial loads of degree up to 78, round-off accurate for smooth ones.
+
+    Examples
+    --------
+    >>> round(float(bar_exact(1.0, lambda x: np.ones_like(x))), 12)   # f0 L^2 / (2 EA)
+    0.5
+    """
+    length, ea = _inputs(load, length, axial_stiffness)
+    x = _v.as_float_array(x, "x")
+    if np.any(x < 0) or np.any(x > length):
+        raise ValueError(f"x must lie in [0, length] = [0, {length:g}]")
+    t1, w1 = _gauss(np.zeros_like(x), x)
+    t2, w2 = _gauss(x, np.full_like(x, length))
+    return (np.sum(w1 * t1 * load(t1), axis=-1) + x * np.sum(w2 * load(t2), axis=-1)) / ea
+
+
+@dataclass(frozen=True, eq=False)
+class BarSolution:
+    """An approximate bar displacement u(x) = Σ c_j φ_j(x).
+
+    Attributes
+    ----------
+    coefficients : ndarray
+        Nodal displacements (finite elements) or basis coefficients (Galerkin).
+    method : str
+    """
+
+    coefficients: np.ndarray
+    method: str
+    _evaluate: object
+    _strain: object
+
+    def __call__(self, x):
+        """u(x)."""
+        return self._evaluate(np.asarray(x, dtype=float))
+
+    def strain(self, x):
+        """du/dx at x."""
+        return self._strain(np.asarray(x, dtype=float))
+
+
+def bar_fe(load, *, n_elements, length=1.0, axial_stiffness=1.0):
+    """Linear (two-node) finite elements, with the consistent load vector (Eqs. (2.10)-(2.14)).
+
+    For this problem the nodal values are exact whatever the load (a property of
+    1D elements whose shape functions solve the homogeneous equation); between
+    the nodes the error falls like h².
+
+    Examples
+    --------
+    >>> sol = bar_fe(lambda x: np.ones_like(x), n_elements=4)
+    >>> round(float(sol(1.0)), 12)
+    0.5
+    """
+    length, ea = _inputs(load, length, axial_stiffness)
+    n = _v.positive_int(n_elements, "n_elements")
+    nodes = np.linspace(0.0, length, n + 1)
+    h = length / n
+    k = np.zeros((n + 1, n + 1))
+    f = np.zeros(n + 1)
+    ke = ea / h * np.array([[1.0, -1.0], [-1.0, 1.0]])
+    x, w = _gauss(nodes[:-1], nodes[1:], 8)
+    s = (x - nodes[:-1, None]) / h
+    fe = np.stack([np.sum(w * load(x) * (1 - s), axis=-1), np.sum(w * load(x) * s, axis=-1)], axis=-1)
+    for e in range(n):
+        k[e:e + 2, e:e + 2] += ke
+        f[e:e + 2] += fe[e]
+    u = np.zeros(n + 1)
+    u[1:] = np.linalg.solve(k[1:, 1:], f[1:])
+
+    def strain(xx):
+        element = np.clip(np.searchsorted(nodes, xx, side="right") - 1, 0, n - 1)
+        return np.diff(u)[element] / h
+
+    return BarSolution(coefficients=u, method=f"linear FE, {n} elements",
+                       _evaluate=lambda xx: np.interp(xx, nodes, u), _strain=strain)
+
+
+def bar_galerkin(load, *, n_terms, length=1.0, axial_stiffness=1.0, basis="sine"):
+    r"""Galerkin's method with a global basis (Eqs. (2.6)-(2.9)).
+
+    ``basis="sine"``: :math:`\phi_j = \sin\frac{(2j-1)\pi x}{2L}`, which satisfy
+    u(0) = 0 and the natural condition u'(L) = 0 and make the stiffness
+    diagonal; ``basis="polynomial"``: :math:`\phi_j = (x/L)^j`, which satisfy
+    only u(0) = 0 (the natural condition is left to the weak form).
+
+    Examples
+    --------
+    >>> sol = bar_galerkin(lambda x: np.ones_like(x), n_terms=2, basis="polynomial")
+    >>> round(float(sol(1.0)), 12)
+    0.5
+    """
+    length, ea = _inputs(load, length, axial_stiffness)
+    n = _v.positive_int(n_terms, "n_terms")
+    if basis not in ("sine", "polynomial"):
+        raise ValueError(f"basis must be 'sine' or 'polynomial', got {basis!r}")
+    j = np.arange(1, n + 1)
+    if basis == "sine":
+        k = (2 * j - 1) * np.pi / (2 * length)
+
+        def phi(x):
+            return np.sin(np.multiply.outer(x, k))
+
+        def dphi(x):
+            return np.cos(np.multiply.outer(x, k)) * k
+    else:
+        def phi(x):
+            return (np.asarray(x)[..., None] / length) ** j
+
+        def dphi(x):
+            return j * (np.asarray(x)[..., None] / length) ** (j - 1) / length
+    x, w = _gauss(np.array(0.0), np.array(length), 4 * n + 40)
+    stiffness = ea * np.einsum("q,qi,qj->ij", w, dphi(x), dphi(x))
+    force = np.einsum("q,qi->i", w, phi(x) * load(x)[:, None])
+    c = np.linalg.solve(stiffness, force)
+    return BarSolution(coefficients=c, method=f"Galerkin, {n} {basis} terms",
+                       _evaluate=lambda xx: phi(xx) @ c, _strain=lambda xx: dphi(xx) @ c)
