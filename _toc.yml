@@ -18,7 +18,10 @@ parts:
       - file: chapters/ch01_aerodynamics/09_elastic_blade
   - caption: "Chapter 2: Finite elements in space"
     chapters:
+      - file: chapters/ch02_fem/10_bar_galerkin
+      - file: chapters/ch02_fem/11_shape_functions
       - file: chapters/ch02_fem/12_rotating_beam
+      - file: chapters/ch02_fem/13_aero_loads
   - caption: Back matter
     chapters:
       - file: book/errata

@@ -30,7 +30,10 @@ PAGES = {
     "chapters/ch01_aerodynamics/07_blade_element.html": {"math": True, "figures": True, "widgets": False},
     "chapters/ch01_aerodynamics/08_flapping_blade.html": {"math": True, "figures": True, "widgets": True},
     "chapters/ch01_aerodynamics/09_elastic_blade.html": {"math": True, "figures": True, "widgets": False},
+    "chapters/ch02_fem/10_bar_galerkin.html": {"math": True, "figures": True, "widgets": False},
+    "chapters/ch02_fem/11_shape_functions.html": {"math": True, "figures": True, "widgets": False},
     "chapters/ch02_fem/12_rotating_beam.html": {"math": True, "figures": True, "widgets": True},
+    "chapters/ch02_fem/13_aero_loads.html": {"math": True, "figures": True, "widgets": False},
     "book/errata.html": {"math": True, "figures": False, "widgets": False},
 }
 
