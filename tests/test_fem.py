@@ -139,6 +139,14 @@ def test_stations_and_callables_agree_and_converge():
     assert a == pytest.approx(finer.modes(8.0, 4).frequencies, rel=1e-11)
 
 
+def test_stations_on_a_fine_uniform_mesh_do_not_make_tiny_elements():
+    stations = np.linspace(0.0, 1.0, 11)   # 0.1, 0.2, ... are not exactly on linspace(0, 1, 401)
+    beam = fem.RotatingBeam(1.0 - 0.5 * stations, 1.0, stations=stations, n_elements=400, order=3)
+    assert beam.n_elements == 400 and np.diff(beam.nodes).min() > 1e-3
+    ref = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, 1.0, n_elements=10, order=12).modes(6.0, 3).frequencies
+    assert beam.modes(6.0, 3).frequencies == pytest.approx(ref, rel=1e-9)
+
+
 def test_mode_shapes_normalized_and_clamped():
     modes = fem.RotatingBeam.uniform().modes(6.0, 3)
     assert np.abs(modes.shapes).max(axis=0) == pytest.approx([1, 1, 1])

@@ -137,7 +137,10 @@ class RotatingBeam:
         self._m = _property(mass_per_length, "mass_per_length", stations)
         nodes = np.linspace(0.0, 1.0, n_el + 1)
         if stations is not None:
-            nodes = np.unique(np.concatenate([nodes, stations]))
+            # stations become element boundaries; merge nodes that coincide up to round-off
+            nodes = np.unique(np.concatenate([stations, nodes]))
+            nodes = nodes[np.concatenate([[True], np.diff(nodes) > 1e-9])]
+            nodes[-1] = 1.0
         self.nodes = nodes
         self.n_elements = nodes.size - 1
         self._assemble()

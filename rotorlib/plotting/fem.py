@@ -47,15 +47,29 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     return ax
 
 
-def rotating_beam_explorer(fig, *, speed, root="clamped", n_modes=4):
-    """One frame of the rotating-beam explorer: the first mode shapes at one speed."""
+def rotating_beam_explorer(fig, *, speed, root="clamped", n_elements=None, n_modes=4):
+    """One frame of the rotating-beam explorer: the first mode shapes at one speed.
+
+    With ``n_elements`` the beam is modelled with that many cubic elements (the
+    book's), and each legend entry also gives the relative frequency error
+    against the default high-order model.
+    """
     from ..fem import RotatingBeam
 
     ax = fig.add_subplot()
-    modes = RotatingBeam.uniform(root=root).modes(speed, n_modes)
+    reference = RotatingBeam.uniform(root=root).modes(speed, n_modes)
+    if n_elements is None:
+        modes, title = reference, f"{root} root, λ = {speed:g} (default elements)"
+    else:
+        modes = RotatingBeam.uniform(root=root, n_elements=n_elements, order=3).modes(speed, n_modes)
+        title = f"{root} root, λ = {speed:g}, {n_elements} cubic elements"
     beam_mode_shapes(modes, ax=ax)
+    if n_elements is not None:
+        errors = np.abs(modes.frequencies / np.where(reference.frequencies > 0, reference.frequencies, 1.0) - 1)
+        for line, err in zip(ax.get_lines()[:n_modes], errors, strict=True):
+            line.set_label(f"{line.get_label()}, error {err:.1e}")
     ax.set_ylim(-1.1, 1.1)
-    ax.set_title(f"{root} root, λ = {speed:g}", fontsize="medium")
+    ax.set_title(title, fontsize="medium")
     ax.legend(fontsize="x-small", loc="lower left")
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9)
     return ax
