@@ -30,3 +30,13 @@ def _axes(ax):
 
         _, ax = plt.subplots()
     return ax
+
+
+def _finish_shapes(ax, *, ylabel, title):
+    """Common frame of the mode-shape plots: zero line, labels, legend."""
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.set_xlabel("x / L")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize="small")
+    return ax

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._base import _axes
+from ._base import _axes, _finish_shapes
 
 __all__ = ["beam_mode_shapes", "campbell_diagram", "rotating_beam_explorer"]
 
@@ -15,12 +15,7 @@ def beam_mode_shapes(modes, *, ax=None):
         if modes.speed > 0:
             label += f" ({modes.per_rev[j]:.3f}/rev)"
         ax.plot(modes.x, modes.shapes[:, j], label=label)
-    ax.axhline(0.0, color="0.3", lw=0.8)
-    ax.set_xlabel("x / L")
-    ax.set_ylabel("mode shape")
-    ax.set_title(f"λ = {modes.speed:g}")
-    ax.legend(fontsize="small")
-    return ax
+    return _finish_shapes(ax, ylabel="mode shape", title=f"λ = {modes.speed:g}")
 
 
 def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._base import _axes
+from ._base import _axes, _finish_shapes
 
 __all__ = [
     "beam_mode_explorer",
@@ -186,12 +186,7 @@ def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
     roots = characteristic_roots(boundary, n_modes)
     for r in range(1, n_modes + 1):
         ax.plot(x / length, mode_shape(boundary, r, x, length=length), label=f"mode {r}, βL = {roots[r - 1]:.4f}")
-    ax.axhline(0.0, color="0.3", lw=0.8)
-    ax.set_xlabel("x / L")
-    ax.set_ylabel("φ(x)")
-    ax.set_title(f"{boundary} beam")
-    ax.legend(fontsize="small")
-    return ax
+    return _finish_shapes(ax, ylabel="φ(x)", title=f"{boundary} beam")
 
 
 def beam_mode_explorer(fig, *, boundary, mode):
