@@ -24,5 +24,6 @@ parts:
       - file: chapters/ch02_fem/13_aero_loads
   - caption: Back matter
     chapters:
+      - file: chapters/validation/validation_report
       - file: book/errata
       - file: book/bibliography

@@ -34,6 +34,7 @@ PAGES = {
     "chapters/ch02_fem/11_shape_functions.html": {"math": True, "figures": True, "widgets": False},
     "chapters/ch02_fem/12_rotating_beam.html": {"math": True, "figures": True, "widgets": True},
     "chapters/ch02_fem/13_aero_loads.html": {"math": True, "figures": True, "widgets": False},
+    "chapters/validation/validation_report.html": {"math": False, "figures": False, "widgets": False},
     "book/errata.html": {"math": True, "figures": False, "widgets": False},
 }
 
@@ -114,9 +115,10 @@ def page(browser, site):
 def _open(page, site, path):
     page.goto(site + path, wait_until="load")
     page.wait_for_load_state("networkidle")
-    # wait until MathJax has finished typesetting the page
-    page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=15000)
-    page.evaluate("() => MathJax.startup.promise")
+    # wait until MathJax has finished typesetting the page (Sphinx loads it only where there is math)
+    if page.locator("script[src*='mathjax']").count():
+        page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=15000)
+        page.evaluate("() => MathJax.startup.promise")
 
 
 RAW_TEX = """() => {
