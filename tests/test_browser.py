@@ -174,3 +174,11 @@ def test_scrubber_works_without_kernel(page, site):
     after = box.evaluate(VISIBLE_IMAGE)
     assert len(after) == 1 and after != before, f"slider moved but picture stayed: {before} -> {after}"
     assert page.escaped == []
+
+
+def test_validation_report_is_a_table_of_passed_claims(page, site):
+    _open(page, site, "chapters/validation/validation_report.html")
+    rows = page.locator("table tbody tr")
+    assert rows.count() >= 10
+    text = page.locator("table").inner_text()
+    assert "✓" in text and "FAILED" not in text
