@@ -50,6 +50,22 @@ def test_load_vectors_and_matrices_match_exact_integrals():
         assert mat == pytest.approx(np.array(exact), rel=1e-13)
 
 
+def test_global_terms_sum_to_the_reduced_model():
+    beam = fem.RotatingBeam.uniform()
+    forcing = aero.blade_forcing(**CONTROLS, inflow=0.04)
+    mats = fem.aero_matrices(beam, forcing)
+    model = fem.reduce(beam, forcing, speed=6.0, n_modes=3, scale=2.5)
+    phi = model.modes
+    for psi in (0.3, 2.0):
+        q, c, d = mats.at(psi)
+        a, b, cc, dd = model.coefficients(psi)
+        assert a == pytest.approx(36.0 * phi.T @ (beam.mass_matrix() @ phi), rel=1e-12)
+        assert b == pytest.approx(-2.5 * phi.T @ c @ phi, rel=1e-12, abs=1e-14)
+        assert dd == pytest.approx(2.5 * phi.T @ q, rel=1e-12, abs=1e-14)
+        k = phi.T @ (beam.stiffness_matrix(6.0) @ phi)
+        assert cc == pytest.approx(k - 2.5 * phi.T @ d @ phi, rel=1e-12, abs=1e-12)
+
+
 def test_aero_scale_and_bad_input():
     assert fem.aero_scale(6.0, 2.0) == pytest.approx(4.0)
     assert fem.aero_scale(6.0, 2.0, 0.5) == pytest.approx(6.0 * 4.0 * (1 - 0.125) / 3.0)

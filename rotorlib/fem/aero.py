@@ -83,10 +83,12 @@ class AeroMatrices:
     def at(self, psi):
         """Q(ψ), C_a(ψ), D_a(ψ) summed over the terms at one azimuth."""
         psi = _v.finite_scalar(psi, "psi")
-        q = sum(float(t.azimuthal(psi)) * v for t, v in self.loads)
-        c = sum(float(t.azimuthal(psi)) * m for t, m in self.damping)
-        d = sum(float(t.azimuthal(psi)) * m for t, m in self.stiffness)
-        return q, c, d
+        return _combine(self.loads, psi), _combine(self.damping, psi), _combine(self.stiffness, psi)
+
+
+def _combine(terms, psi):
+    """Σ A_p(ψ) X_p over (term, X_p) pairs; X_p vectors or matrices of one shape."""
+    return sum(float(t.azimuthal(psi)) * x for t, x in terms)
 
 
 def aero_matrices(beam, forcing):
@@ -155,15 +157,9 @@ class ReducedRotorModel:
         """A, B(ψ), C(ψ), D(ψ) at one azimuth ψ (rad)."""
         psi = _v.finite_scalar(psi, "psi")
         n = self.mass.shape[0]
-        b = np.zeros((n, n))
-        c = self.structural_stiffness.copy()
-        d = np.zeros(n)
-        for t, m in self._damping:
-            b -= self.scale * float(t.azimuthal(psi)) * m
-        for t, m in self._stiffness:
-            c -= self.scale * float(t.azimuthal(psi)) * m
-        for t, v in self._loads:
-            d += self.scale * float(t.azimuthal(psi)) * v
+        b = -self.scale * _combine(self._damping, psi) if self._damping else np.zeros((n, n))
+        c = self.structural_stiffness - (self.scale * _combine(self._stiffness, psi) if self._stiffness else 0.0)
+        d = self.scale * _combine(self._loads, psi) if self._loads else np.zeros(n)
         return self.mass, b, c, d
 
 
