@@ -123,6 +123,12 @@ def asymptotic_roots(boundary, n_modes):
     clamped-clamped, :math:`(4n+1)\pi/4` for pinned-free and clamped-pinned.
     The error falls like :math:`e^{-\beta L}`.
 
+    Parameters
+    ----------
+    boundary : str
+        One of :data:`BOUNDARIES`.
+    n_modes : int
+
     Examples
     --------
     >>> round(float(asymptotic_roots("clamped-free", 3)[-1]), 6)

@@ -52,6 +52,13 @@ def hover_flap_roots(lock_number, flap_frequency=1.0):
     (or a real pair when :math:`\gamma > 16\nu`, overdamped). Ordered with the
     positive imaginary part (or the slower real root) first.
 
+    Parameters
+    ----------
+    lock_number : float
+        γ ≥ 0.
+    flap_frequency : float, optional
+        ν per rev (1 for a central hinge).
+
     Examples
     --------
     >>> hover_flap_roots(8.0)

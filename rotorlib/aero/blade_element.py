@@ -82,6 +82,24 @@ def section_loads(ut, up, pitch, *, lift_slope=2 * np.pi, drag_coefficient=0.0, 
     :math:`U^2 \approx U_T^2` gives :math:`dF_z = a(\theta U_T^2 - U_PU_T)` and
     :math:`dF_x = a(\theta U_TU_P - U_P^2) + C_dU_T^2`.
 
+    Parameters
+    ----------
+    ut, up : array_like
+        Section velocities :math:`U_T, U_P` over ΩR (:func:`section_velocities`).
+    pitch : array_like
+        Section pitch θ in rad.
+    lift_slope : float, optional
+        a, per rad.
+    drag_coefficient : float, optional
+        Profile drag coefficient :math:`C_d \ge 0`.
+    small_angle : bool, optional
+        Use the linearized loads.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        :math:`dF_z, dF_x` in units of :math:`\tfrac12\rho c(\Omega R)^2`.
+
     Examples
     --------
     >>> fz, fx = section_loads(1.0, 0.0, 0.1, lift_slope=6.0)
@@ -188,6 +206,17 @@ def thrust_coefficient_linear(*, solidity, lift_slope, collective, twist=0.0, cy
     for uniform inflow, small angles, no root cut-out and no flapping; in hover
     :math:`C_T = \frac{\sigma a}{2}\left(\frac{\theta_0}{3} + \frac{\theta_{tw}}{4} - \frac\lambda2\right)`.
 
+    Parameters
+    ----------
+    solidity, lift_slope : float
+        σ and a.
+    collective, twist, cyclic_sin : float
+        θ0, θtw and θ1s in rad.
+    advance_ratio : float
+        μ.
+    inflow : float
+        Uniform λ.
+
     Examples
     --------
     >>> round(thrust_coefficient_linear(solidity=0.1, lift_slope=6.0, collective=0.1, inflow=0.05), 12)
@@ -213,7 +242,18 @@ def bemt_inflow(r, pitch, *, solidity, lift_slope=2 * np.pi, climb_ratio=0.0):
         \lambda(r) = \sqrt{\left(\frac{\sigma a}{16} - \frac{\lambda_c}{2}\right)^2 + \frac{\sigma a}{8}\theta r}
         - \left(\frac{\sigma a}{16} - \frac{\lambda_c}{2}\right),
 
-    no tip loss (Leishman 2002, Eq. 3.59). ``pitch`` is θ at each ``r`` (rad).
+    no tip loss (Leishman 2002, Eq. 3.59).
+
+    Parameters
+    ----------
+    r : array_like
+        Radii over R.
+    pitch : array_like
+        θ at each ``r`` (rad).
+    solidity, lift_slope : float
+        σ and a.
+    climb_ratio : float, optional
+        :math:`\lambda_c \ge 0` (0 in hover).
 
     Examples
     --------

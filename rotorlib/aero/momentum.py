@@ -66,8 +66,13 @@ def hover_inflow(thrust_coefficient):
 def climb_inflow(thrust_coefficient, climb_ratio):
     r"""Inflow ratio in axial climb, :math:`\lambda = \lambda_c/2 + \sqrt{(\lambda_c/2)^2 + C_T/2}`.
 
-    ``climb_ratio`` is :math:`\lambda_c = V_c/\Omega R \ge 0` (momentum theory is
-    not valid in descent, where the flow reverses through the disk).
+    Parameters
+    ----------
+    thrust_coefficient : float
+        :math:`C_T \ge 0`.
+    climb_ratio : float
+        :math:`\lambda_c = V_c/\Omega R \ge 0` (momentum theory is not valid in
+        descent, where the flow reverses through the disk).
 
     Examples
     --------
@@ -82,7 +87,12 @@ def climb_inflow(thrust_coefficient, climb_ratio):
 def ideal_power_coefficient(thrust_coefficient, *, induced_power_factor=1.0):
     r"""Induced power coefficient in hover, :math:`C_P = \kappa C_T^{3/2}/\sqrt2`.
 
-    ``induced_power_factor`` is κ: 1 for the ideal disk, about 1.15 for a real rotor.
+    Parameters
+    ----------
+    thrust_coefficient : float
+        :math:`C_T \ge 0`.
+    induced_power_factor : float, optional
+        κ: 1 for the ideal disk, about 1.15 for a real rotor.
 
     Examples
     --------

@@ -49,6 +49,15 @@ def aero_scale(lock_number, speed, hub_offset=0.0):
     :math:`\gamma = \rho acR^4/I` and the flap inertia about the rotor axis
     :math:`I = m(R^3 - e^3)/3`.
 
+    Parameters
+    ----------
+    lock_number : float
+        γ ≥ 0.
+    speed : float
+        λ = Ω sqrt(mL⁴/EI).
+    hub_offset : float, optional
+        h = e/R in [0, 1).
+
     Examples
     --------
     >>> aero_scale(6.0, 2.0)

@@ -44,6 +44,15 @@ def bar_exact(x, load, *, length=1.0, axial_stiffness=1.0):
     The integrals use 40-point Gauss-Legendre rules on [0, x] and [x, L]: exact
     for polynomial loads of degree up to 78, round-off accurate for smooth ones.
 
+    Parameters
+    ----------
+    x : array_like
+        Positions in [0, length].
+    load : callable
+        f(x), the axial load per unit length (vectorized).
+    length, axial_stiffness : float, optional
+        L and EA.
+
     Examples
     --------
     >>> round(float(bar_exact(1.0, lambda x: np.ones_like(x))), 12)   # f0 L^2 / (2 EA)
@@ -90,6 +99,14 @@ def bar_fe(load, *, n_elements, length=1.0, axial_stiffness=1.0):
     1D elements whose shape functions solve the homogeneous equation); between
     the nodes the error falls like h².
 
+    Parameters
+    ----------
+    load : callable
+        f(x), vectorized.
+    n_elements : int
+    length, axial_stiffness : float, optional
+        L and EA.
+
     Examples
     --------
     >>> sol = bar_fe(lambda x: np.ones_like(x), n_elements=4)
@@ -127,6 +144,16 @@ def bar_galerkin(load, *, n_terms, length=1.0, axial_stiffness=1.0, basis="sine"
     u(0) = 0 and the natural condition u'(L) = 0 and make the stiffness
     diagonal; ``basis="polynomial"``: :math:`\phi_j = (x/L)^j`, which satisfy
     only u(0) = 0 (the natural condition is left to the weak form).
+
+    Parameters
+    ----------
+    load : callable
+        f(x), vectorized.
+    n_terms : int
+        N.
+    length, axial_stiffness : float, optional
+        L and EA.
+    basis : {"sine", "polynomial"}
 
     Examples
     --------

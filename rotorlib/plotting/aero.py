@@ -12,6 +12,17 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     the page) and the blades turn anticlockwise, so the advancing side
     (ψ = 90°) is on the right. ``ax`` must be a polar Axes if given.
 
+    Parameters
+    ----------
+    func : callable
+        ``func(r, psi)``, vectorized.
+    title, label : str, optional
+        Axes title and colour-bar label.
+    levels : int or array_like, optional
+        Contour levels.
+    points : (int, int), optional
+        Grid in r and ψ.
+
     Returns
     -------
     matplotlib Axes (polar)
@@ -36,7 +47,17 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
 
 
 def inflow_explorer(fig, *, advance_ratio, model="drees", thrust_coefficient=0.006, disk_angle_deg=4.0):
-    """One frame of the inflow explorer: the linear inflow over the disk at one advance ratio."""
+    """One frame of the inflow explorer: the linear inflow over the disk at one advance ratio.
+
+    Parameters
+    ----------
+    advance_ratio : float
+    model : str, optional
+        One of :data:`rotorlib.aero.INFLOW_MODELS`.
+    thrust_coefficient : float, optional
+    disk_angle_deg : float, optional
+        Disk angle in degrees (positive tilted forward).
+    """
     from ..aero import linear_inflow
 
     ax = fig.add_subplot(projection="polar")
@@ -56,6 +77,13 @@ def flap_explorer(fig, *, advance_ratio, lock_number, n_harmonics=8):
 
     Fixed controls (:data:`FLAP_EXPLORER_CONTROLS`), no cyclic pitch, Drees inflow:
     the flapping the blade does when nothing trims it out.
+
+    Parameters
+    ----------
+    advance_ratio, lock_number : float
+        μ and γ.
+    n_harmonics : int, optional
+        Harmonics of the harmonic balance.
     """
     from ..aero import linear_inflow
     from ..flap import FlappingBlade

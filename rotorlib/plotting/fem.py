@@ -8,7 +8,7 @@ __all__ = ["beam_mode_shapes", "campbell_diagram", "rotating_beam_explorer"]
 
 
 def beam_mode_shapes(modes, *, ax=None):
-    """Mode shapes of a :class:`~rotorlib.results.BeamModes` against x/L."""
+    """Plot the mode shapes of ``modes``, a :class:`~rotorlib.results.BeamModes`, against x/L."""
     ax = _axes(ax)
     for j in range(modes.shapes.shape[1]):
         label = f"mode {j + 1}: ω̄ = {modes.frequencies[j]:.4f}"
@@ -19,7 +19,14 @@ def beam_mode_shapes(modes, *, ax=None):
 
 
 def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
-    """Tracked frequencies against speed, the nP lines, and their crossings."""
+    """Plot a :class:`~rotorlib.results.CampbellDiagram`: tracked frequencies, nP lines, crossings.
+
+    Parameters
+    ----------
+    diagram : CampbellDiagram
+    harmonics : iterable of int, optional
+        The n of the nP lines drawn.
+    """
     ax = _axes(ax)
     s = diagram.speeds
     top = float(np.max(diagram.frequencies)) * 1.05
@@ -48,6 +55,15 @@ def rotating_beam_explorer(fig, *, speed, root="clamped", n_elements=None, n_mod
     With ``n_elements`` the beam is modelled with that many cubic elements (the
     book's), and each legend entry also gives the relative frequency error
     against the default high-order model.
+
+    Parameters
+    ----------
+    speed : float
+        λ.
+    root : {"clamped", "hinged"}
+    n_elements : int, optional
+        Cubic elements (default: the accurate default model).
+    n_modes : int, optional
     """
     from ..fem import RotatingBeam
 

@@ -23,6 +23,7 @@ def time_response(t, responses, *, ax=None, xlabel="time t [s]", ylabel="displac
     t : array_like, shape (n,)
     responses : dict of label -> array_like (n,), or one array
     ax : matplotlib Axes, optional
+    xlabel, ylabel, title : str, optional
 
     Returns
     -------
@@ -87,6 +88,16 @@ def free_vibration_explorer(fig, *, damping_ratio, natural_frequency=2 * np.pi, 
 
     Draws into the matplotlib Figure ``fig`` (used by the live sliders and the
     pre-rendered scrubbers of :mod:`rotorlib.widgets`) and returns its Axes.
+
+    Parameters
+    ----------
+    damping_ratio : float
+    natural_frequency : float, optional
+        rad/s (default 2π: one cycle per second).
+    x0, v0 : float, optional
+        Initial displacement and velocity.
+    duration : float, optional
+        Time span in s.
     """
     from ..vibration import damping_regime, free_response
 
@@ -116,6 +127,15 @@ def forced_vibration_explorer(fig, *, damping_ratio, frequency_ratio, beta_max=3
     Left: D(β) for the chosen ζ with the operating point marked. Right: the
     response from rest to a unit static deflection, x_s sin ωt with x_s = 1,
     against the steady-state amplitude ±D. Returns the two Axes.
+
+    Parameters
+    ----------
+    damping_ratio, frequency_ratio : float
+        ζ and β of the operating point.
+    beta_max : float, optional
+        Right end of the D(β) axis.
+    periods : int, optional
+        Natural periods shown in the time history.
     """
     from ..vibration import amplification_factor, forced_response, phase_angle
 
@@ -178,6 +198,15 @@ def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
     """The first ``n_modes`` elastic mode shapes of a uniform beam (Figs. 1.10, 1.12, 1.14).
 
     Shapes are normalized to unit mean square (see :func:`rotorlib.beams.mode_shape`).
+
+    Parameters
+    ----------
+    boundary : str
+        One of :data:`rotorlib.beams.BOUNDARIES`.
+    n_modes : int, optional
+    length : float, optional
+    points : int, optional
+        Points along the beam.
     """
     from ..beams import characteristic_roots, mode_shape
 
@@ -190,7 +219,15 @@ def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
 
 
 def beam_mode_explorer(fig, *, boundary, mode):
-    """One frame of the beam-mode explorer: shape, nodes and curvature of one mode."""
+    """One frame of the beam-mode explorer: shape, nodes and curvature of one mode.
+
+    Parameters
+    ----------
+    boundary : str
+        One of :data:`rotorlib.beams.BOUNDARIES`.
+    mode : int
+        Elastic mode number, from 1.
+    """
     from ..beams import characteristic_roots, mode_shape
 
     ax = fig.add_subplot()
@@ -218,6 +255,13 @@ def two_dof_explorer(fig, *, mass_ratio, stiffness_ratio, points=1500):
     Left: the two mode shapes. Right: steady amplitude of each mass against
     frequency, with the natural frequencies and the anti-resonance of mass 1
     (ω² = k2/m2) marked.
+
+    Parameters
+    ----------
+    mass_ratio, stiffness_ratio : float
+        m2/m1 and k2/k1.
+    points : int, optional
+        Frequencies evaluated.
     """
     from ..vibration import harmonic_response, modal_analysis, two_dof_matrices
 

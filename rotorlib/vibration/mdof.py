@@ -54,6 +54,13 @@ def two_dof_frequencies(m1, m2, k1, k2):
     The lower root is computed as the product of the roots over the upper one,
     which avoids the cancellation of the minus sign when the two are far apart.
 
+    Parameters
+    ----------
+    m1, m2 : float
+        The two masses (kg), positive.
+    k1, k2 : float
+        The spring from the ground to mass 1 and the spring between the masses (N/m).
+
     Examples
     --------
     >>> [round(float(w), 6) for w in two_dof_frequencies(1.0, 1.0, 1.0, 1.0)]

@@ -90,6 +90,15 @@ def pendulum_energy(theta, theta_dot, *, length, gravity=STANDARD_GRAVITY):
     r"""Energy per unit mass, :math:`\tfrac12 L^2\dot\theta^2 + gL(1-\cos\theta)`, in J/kg.
 
     Constant along every exact trajectory: the check of a numerical solution.
+
+    Parameters
+    ----------
+    theta, theta_dot : array_like
+        Angle (rad) and angular velocity (rad/s).
+    length : float
+        L in m.
+    gravity : float, optional
+        g in m/s².
     """
     length = _v.positive(_v.finite_scalar(length, "length"), "length")
     gravity = _v.positive(_v.finite_scalar(gravity, "gravity"), "gravity")

@@ -60,6 +60,11 @@ def damping_regime(damping_ratio):
     """Name the regime of a damping ratio: ``"undamped"``, ``"underdamped"``,
     ``"critically damped"`` or ``"overdamped"``.
 
+    Parameters
+    ----------
+    damping_ratio : float
+        ζ ≥ 0.
+
     Examples
     --------
     >>> damping_regime(0.2)
@@ -305,6 +310,11 @@ def peak_amplification(damping_ratio):
     :math:`D_p = 1/(2\zeta\sqrt{1-\zeta^2})`; for larger damping D decreases
     monotonically from its maximum D = 1 at β = 0. Undamped, the peak is
     infinite at β = 1.
+
+    Parameters
+    ----------
+    damping_ratio : float
+        ζ ≥ 0.
 
     Returns
     -------
