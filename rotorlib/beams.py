@@ -52,12 +52,6 @@ def _boundary(boundary):
     return boundary
 
 
-def _n_modes(n_modes, name="n_modes"):
-    if isinstance(n_modes, bool) or not isinstance(n_modes, (int, np.integer)) or n_modes < 1:
-        raise ValueError(f"{name} must be a positive integer, got {n_modes!r}")
-    return int(n_modes)
-
-
 def _characteristic(boundary):
     """Bounded characteristic function f(x) of x = βL and the bracket of root n (1-based)."""
     if boundary == "pinned-pinned":
@@ -109,7 +103,7 @@ def characteristic_roots(boundary, n_modes):
     [1.875104, 4.694091, 7.854757]
     """
     boundary = _boundary(boundary)
-    n_modes = _n_modes(n_modes)
+    n_modes = _v.positive_int(n_modes, "n_modes")
     n = np.arange(1, n_modes + 1)
     if boundary == "pinned-pinned":
         return n * np.pi
@@ -135,7 +129,7 @@ def asymptotic_roots(boundary, n_modes):
     7.853982
     """
     boundary = _boundary(boundary)
-    n = np.arange(1, _n_modes(n_modes) + 1)
+    n = np.arange(1, _v.positive_int(n_modes, "n_modes") + 1)
     return {
         "pinned-pinned": n * np.pi,
         "clamped-free": (2 * n - 1) * np.pi / 2,
@@ -248,7 +242,7 @@ def mode_shape(boundary, mode, x, *, length, derivative=0):
     2.0
     """
     boundary = _boundary(boundary)
-    mode = _n_modes(mode, "mode")
+    mode = _v.positive_int(mode, "mode")
     length = _v.positive(_v.finite_scalar(length, "length"), "length")
     x = _v.as_float_array(x, "x")
     if np.any(x < 0) or np.any(x > length * (1 + 1e-12)):
