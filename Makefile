@@ -16,7 +16,7 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	@touch $(STAMP)
 
-book/_vendor/static/.installed-from-lock: book/_vendor/package-lock.json book/vendor.py
+book/_vendor/static/.installed-from-lock: book/_vendor/package-lock.json book/vendor.py $(STAMP)
 	$(BIN)/python book/vendor.py
 
 vendor: book/_vendor/static/.installed-from-lock
