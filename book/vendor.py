@@ -36,6 +36,7 @@ COPIES = [
 def main():
     lock = (HERE / "package-lock.json").read_text()
     if STAMP.exists() and STAMP.read_text() == lock:
+        STAMP.touch()  # newer than the venv, so make does not ask again
         print("vendor: offline assets up to date")
         return 0
     npm = shutil.which("npm")
