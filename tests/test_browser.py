@@ -11,7 +11,7 @@ import http.server
 import os
 import threading
 from pathlib import Path
-from urllib.parse import urlparse
+from urllib.parse import urljoin, urlparse
 
 import pytest
 
@@ -147,6 +147,10 @@ def test_page_renders_offline(page, site, path):
         page.wait_for_function("() => document.querySelectorAll('.widget-html img').length > 0", timeout=15000)
     if expect["figures"]:
         assert page.locator("img[src$='.png']").count() >= 1, "a chapter page shows no figure"
+    if path.startswith("chapters/"):  # the download button offers the notebook itself
+        href = page.locator("a[href$='.ipynb']").first.get_attribute("href")
+        response = page.request.get(urljoin(page.url, href))
+        assert response.ok and '"cells"' in response.text(), f"notebook download {href} failed"
     assert page.evaluate(BROKEN_IMAGES) == [], "some images did not load"
     assert page.escaped == [], f"requests tried to leave the machine: {page.escaped}"
     assert page.errors == [], f"JavaScript errors: {page.errors}"
