@@ -13,14 +13,16 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "chapters").rglob("*.ipynb"))
 
 
-def test_import_does_not_pull_in_matplotlib_or_ipywidgets():
-    code = "import sys, rotorlib as rl; rl.vibration; print('matplotlib' in sys.modules, 'ipywidgets' in sys.modules)"
+def test_import_does_not_pull_in_matplotlib_ipywidgets_or_mpmath():
+    code = ("import sys, rotorlib as rl\n"
+            "for m in ('vibration', 'beams', 'aero', 'flap', 'fem', 'results'): getattr(rl, m)\n"
+            "print(*(m in sys.modules for m in ('matplotlib', 'ipywidgets', 'mpmath')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.split() == ["False", "False"]
+    assert out.split() == ["False", "False", "False"]
 
 
 def test_submodules_listed():
-    assert {"vibration", "plotting", "widgets", "results"} <= set(dir(rl))
+    assert {"aero", "beams", "fem", "flap", "plotting", "results", "vibration", "widgets"} <= set(dir(rl))
 
 
 def test_ruff_is_clean():
