@@ -21,10 +21,11 @@ book/_vendor/static/.installed-from-lock: book/_vendor/package-lock.json book/ve
 
 vendor: book/_vendor/static/.installed-from-lock
 
-# Build the HTML book into _build/html, executing every notebook; any failing
+# Build the HTML book into _build/html, executing every notebook (--all: a library
+# change must re-execute notebooks whose source did not change); any failing
 # cell or Sphinx warning fails the build.
 book: setup
-	$(BIN)/jupyter-book build . --builder html -W --keep-going
+	$(BIN)/jupyter-book build . --all --builder html -W --keep-going
 	@echo "Open _build/html/index.html in a browser."
 
 # Every test: library, doctests, ruff, nbval over every notebook, and the
