@@ -30,3 +30,38 @@ def test_live_builds_sliders():
     w = rl.widgets.live(_draw, a=(0.0, 1.0, 0.1), b=[1, 2])
     kinds = {c.description: type(c).__name__ for c in w.children[:-1]}
     assert kinds == {"a": "FloatSlider", "b": "SelectionSlider"}
+
+
+def test_live_redraws_when_a_slider_moves():
+    import matplotlib.pyplot as plt
+
+    seen = []
+
+    def draw(fig, *, a, b=0):
+        seen.append((a, b))
+        _draw(fig, a=a, b=b)
+
+    w = rl.widgets.live(draw, a=(0.0, 1.0, 0.1), b=[1, 2])
+    w.children[0].value = 0.5
+    w.children[1].value = 2
+    w.update()
+    assert seen[-1] == (0.5, 2)
+    plt.close("all")
+
+
+def test_every_explorer_draws_a_frame():
+    from matplotlib.figure import Figure
+
+    frames = [
+        (rl.plotting.free_vibration_explorer, dict(damping_ratio=0.3)),
+        (rl.plotting.forced_vibration_explorer, dict(damping_ratio=0.1, frequency_ratio=1.0)),
+        (rl.plotting.two_dof_explorer, dict(mass_ratio=0.5, stiffness_ratio=1.0)),
+        (rl.plotting.beam_mode_explorer, dict(boundary="clamped-free", mode=3)),
+        (rl.plotting.inflow_explorer, dict(advance_ratio=0.2)),
+        (rl.plotting.flap_explorer, dict(advance_ratio=0.3, lock_number=8.0)),
+        (rl.plotting.rotating_beam_explorer, dict(speed=6.0, n_elements=4)),
+    ]
+    for draw, params in frames:
+        fig = Figure()
+        draw(fig, **params)
+        assert fig.axes, f"{draw.__name__} drew nothing"
