@@ -196,6 +196,13 @@ def test_campbell_tracks_modes_and_finds_crossings():
     assert speed == pytest.approx(exact, abs=2e-3)   # linear interpolation on a 0.2 grid
 
 
+def test_frobenius_reports_failure_and_bad_guesses():
+    with pytest.raises(ValueError, match="guesses must be positive"):
+        fem.frobenius_frequencies([-1.0], 0.0)
+    with pytest.raises(ValueError, match="root must be one of"):
+        fem.frobenius_frequencies([3.5], 0.0, root="free")
+
+
 def test_campbell_bad_input():
     beam = fem.RotatingBeam.uniform()
     with pytest.raises(ValueError, match="speeds must be an increasing"):

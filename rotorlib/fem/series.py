@@ -82,6 +82,7 @@ def frobenius_frequencies(guesses, speed, *, root="clamped", hub_offset=0.0):
     >>> [round(w, 10) for w in frobenius_frequencies([3.5, 22.0], 0.0)]
     [3.5160152685, 22.0344915647]
     """
+    from .. import _validation as _v
     from .beam import _hub, _root, _speed
 
     mp = _mp()
@@ -89,7 +90,11 @@ def frobenius_frequencies(guesses, speed, *, root="clamped", hub_offset=0.0):
     with mp.workdps(40):
         out = []
         for w0 in guesses:
-            w = mp.findroot(lambda x: _characteristic(x, speed, root, hub), mp.mpf(w0) * (1 + mp.mpf(1e-7)),
-                            solver="secant", tol=mp.mpf(10) ** -30, maxsteps=100)
+            w0 = _v.positive(_v.finite_scalar(w0, "guesses"), "guesses")
+            try:
+                w = mp.findroot(lambda x: _characteristic(x, speed, root, hub), mp.mpf(w0) * (1 + mp.mpf(1e-7)),
+                                solver="secant", tol=mp.mpf(10) ** -30, maxsteps=100)
+            except ValueError as exc:  # mpmath's way of saying it did not converge
+                raise RuntimeError(f"Frobenius series: no root found near the guess {w0!r} at speed {speed!r}") from exc
             out.append(float(w))
     return out
