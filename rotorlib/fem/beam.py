@@ -202,6 +202,12 @@ class RotatingBeam:
         full = sparse.coo_matrix((element_matrices.ravel(), (rows, cols)), shape=(self.n_total,) * 2).tocsr()
         return full[self._free][:, self._free]
 
+    def _checked_modes(self, n_modes):
+        n_modes = _v.positive_int(n_modes, "n_modes")
+        if n_modes > self.n_dof:
+            raise ValueError(f"n_modes = {n_modes} exceeds the {self.n_dof} degrees of freedom of this model")
+        return n_modes
+
     @property
     def n_dof(self):
         """int: number of free degrees of freedom."""
@@ -254,9 +260,7 @@ class RotatingBeam:
     def frequencies(self, speed, n_modes=5):
         """ω̄ of the first ``n_modes`` modes at speed λ, ascending (no mode shapes: faster)."""
         speed = _speed(speed)
-        n_modes = _v.positive_int(n_modes, "n_modes")
-        if n_modes > self.n_dof:
-            raise ValueError(f"n_modes = {n_modes} exceeds the {self.n_dof} degrees of freedom of this model")
+        n_modes = self._checked_modes(n_modes)
         lam, _ = self._eigen(speed, n_modes)
         return np.sqrt(np.maximum(np.sort(lam), 0.0))
 
@@ -270,9 +274,7 @@ class RotatingBeam:
             and ``.shapes`` (one column per mode, unit maximum, positive tip).
         """
         speed = _speed(speed)
-        n_modes = _v.positive_int(n_modes, "n_modes")
-        if n_modes > self.n_dof:
-            raise ValueError(f"n_modes = {n_modes} exceeds the {self.n_dof} degrees of freedom of this model")
+        n_modes = self._checked_modes(n_modes)
         lam, vecs = self._eigen(speed, n_modes)
         order = np.argsort(lam)
         lam, vecs = lam[order], vecs[:, order]

@@ -42,10 +42,8 @@ def campbell(beam, speeds, n_modes=5):
     speeds = _v.nonnegative(_v.as_float_array(speeds, "speeds"), "speeds")
     if speeds.ndim != 1 or speeds.size < 2 or np.any(np.diff(speeds) <= 0):
         raise ValueError("speeds must be an increasing 1-D array of at least two speeds")
-    n_modes = _v.positive_int(n_modes, "n_modes")
+    n_modes = beam._checked_modes(n_modes)
     n_calc = min(n_modes + 2, beam.n_dof)
-    if n_modes > n_calc:
-        raise ValueError(f"n_modes = {n_modes} exceeds the {beam.n_dof} degrees of freedom of this model")
     mass = beam.mass_matrix()
     freqs = np.empty((speeds.size, n_modes))
     correlation = np.ones((speeds.size, n_modes))
