@@ -17,7 +17,26 @@ __all__ = [
     "LinearInflow",
     "ModalAnalysis",
     "PeriodicResponse",
+    "fourier_series",
 ]
+
+
+def fourier_series(psi, mean, cos, sin, derivative=0):
+    r""":math:`a_0 + \sum_n(a_n\cos n\psi + b_n\sin n\psi)`, or its ``derivative``-th ψ-derivative (0, 1, 2).
+
+    ``mean`` is :math:`a_0`; ``cos`` and ``sin`` hold :math:`a_n, b_n` for
+    n = 1..N; ``psi`` has any shape.
+    """
+    psi = np.asarray(psi, dtype=float)
+    n = np.arange(1, np.size(cos) + 1)
+    phase = np.multiply.outer(psi, n)
+    if derivative == 0:
+        return mean + np.cos(phase) @ cos + np.sin(phase) @ sin
+    if derivative == 1:
+        return (-np.sin(phase) * n) @ cos + (np.cos(phase) * n) @ sin
+    if derivative == 2:
+        return (-np.cos(phase) * n**2) @ cos + (-np.sin(phase) * n**2) @ sin
+    raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -174,16 +193,7 @@ class PeriodicResponse:
 
     def __call__(self, psi, derivative=0):
         """β(ψ), or its ``derivative``-th derivative with respect to ψ (0, 1 or 2)."""
-        psi = np.asarray(psi, dtype=float)
-        n = np.arange(1, self.n_harmonics + 1)
-        phase = np.multiply.outer(psi, n)
-        if derivative == 0:
-            return self.mean + np.cos(phase) @ self.cos + np.sin(phase) @ self.sin
-        if derivative == 1:
-            return (-np.sin(phase) * n) @ self.cos + (np.cos(phase) * n) @ self.sin
-        if derivative == 2:
-            return (-np.cos(phase) * n**2) @ self.cos + (-np.sin(phase) * n**2) @ self.sin
-        raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")
+        return fourier_series(psi, self.mean, self.cos, self.sin, derivative)
 
 
 @dataclass(frozen=True, eq=False)

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validation as _v
-from ..results import LinearInflow
+from ..results import LinearInflow, fourier_series
 
 __all__ = ["BladeForcing", "SeparableTerm", "blade_forcing"]
 
@@ -65,10 +65,7 @@ class SeparableTerm:
 
     def azimuthal(self, psi):
         """A(ψ) at the azimuths ``psi`` (rad)."""
-        psi = np.asarray(psi, dtype=float)
-        n = np.arange(1, self.cos.size + 1)
-        phase = np.multiply.outer(psi, n)
-        return self.mean + np.cos(phase) @ self.cos + np.sin(phase) @ self.sin
+        return fourier_series(psi, self.mean, self.cos, self.sin)
 
     def spanwise(self, r):
         """r**p at the radii ``r`` (over R)."""
