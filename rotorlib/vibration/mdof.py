@@ -73,6 +73,15 @@ def two_dof_frequencies(m1, m2, k1, k2):
     return np.sqrt(np.array([product / upper, upper]))
 
 
+def _mass_stiffness(mass, stiffness):
+    """Validated M (symmetric positive definite) and K (symmetric semi-definite) of one shape."""
+    m = _v.symmetric_matrix(mass, "mass", definite="positive")
+    k = _v.symmetric_matrix(stiffness, "stiffness", definite="semi")
+    if k.shape != m.shape:
+        raise ValueError(f"mass and stiffness must have the same shape, got {m.shape} and {k.shape}")
+    return m, k
+
+
 def modal_analysis(mass, stiffness):
     r"""Natural frequencies and mass-normalized modes of :math:`K\phi = \omega^2 M\phi`.
 
@@ -102,10 +111,7 @@ def modal_analysis(mass, stiffness):
     >>> [round(float(w**2), 12) for w in res.frequencies]
     [1.0, 3.0]
     """
-    m = _v.symmetric_matrix(mass, "mass", definite="positive")
-    k = _v.symmetric_matrix(stiffness, "stiffness", definite="semi")
-    if k.shape != m.shape:
-        raise ValueError(f"mass and stiffness must have the same shape, got {m.shape} and {k.shape}")
+    m, k = _mass_stiffness(mass, stiffness)
     eigenvalues, modes = eigh(k, m)
     scale = max(abs(eigenvalues[-1]), np.finfo(float).tiny)
     eigenvalues = np.where(eigenvalues < 1e-12 * scale, 0.0, eigenvalues)  # round-off below a rigid mode
@@ -213,11 +219,8 @@ def harmonic_response(frequencies, *, mass, stiffness, force, damping=None):
     >>> X.real.tolist()
     [[0.5]]
     """
-    m = _v.symmetric_matrix(mass, "mass", definite="positive")
-    k = _v.symmetric_matrix(stiffness, "stiffness", definite="semi")
+    m, k = _mass_stiffness(mass, stiffness)
     n = m.shape[0]
-    if k.shape != m.shape:
-        raise ValueError(f"mass and stiffness must have the same shape, got {m.shape} and {k.shape}")
     c = np.zeros_like(m) if damping is None else _v.symmetric_matrix(damping, "damping", definite="semi")
     if c.shape != m.shape:
         raise ValueError(f"damping must have the shape of mass, {m.shape}, got {c.shape}")
