@@ -14,6 +14,7 @@ __all__ = [
     "as_float_array",
     "broadcast_shape",
     "finite_scalar",
+    "finite_scalars",
     "nonnegative",
     "positive",
     "positive_int",
@@ -63,6 +64,11 @@ def finite_scalar(value, name):
     if not np.isfinite(value):
         raise ValueError(f"{name} must be finite (no NaN or infinity), got {value!r}")
     return value
+
+
+def finite_scalars(**named):
+    """:func:`finite_scalar` of each keyword value, as a list in keyword order."""
+    return [finite_scalar(value, name) for name, value in named.items()]
 
 
 def positive(value, name):

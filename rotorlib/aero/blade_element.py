@@ -178,9 +178,8 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
         raise ValueError(f"root_cutout must lie in [0, 1), got {cut!r}")
     n_radial = _v.positive_int(n_radial, "n_radial")
     n_azimuth = _v.positive_int(n_azimuth, "n_azimuth")
-    theta0, tw, t1c, t1s = (_v.finite_scalar(v, n) for v, n in
-                            ((collective, "collective"), (twist, "twist"), (cyclic_cos, "cyclic_cos"),
-                             (cyclic_sin, "cyclic_sin")))
+    theta0, tw, t1c, t1s = _v.finite_scalars(collective=collective, twist=twist, cyclic_cos=cyclic_cos,
+                                             cyclic_sin=cyclic_sin)
     x, w = np.polynomial.legendre.leggauss(n_radial)
     r = cut + 0.5 * (1 - cut) * (x + 1)
     w = 0.5 * (1 - cut) * w
@@ -225,9 +224,8 @@ def thrust_coefficient_linear(*, solidity, lift_slope, collective, twist=0.0, cy
     sigma = _v.positive(_v.finite_scalar(solidity, "solidity"), "solidity")
     a = _v.positive(_v.finite_scalar(lift_slope, "lift_slope"), "lift_slope")
     mu = _v.nonnegative(_v.finite_scalar(advance_ratio, "advance_ratio"), "advance_ratio")
-    theta0, tw, t1s, lam = (_v.finite_scalar(v, n) for v, n in
-                            ((collective, "collective"), (twist, "twist"), (cyclic_sin, "cyclic_sin"),
-                             (inflow, "inflow")))
+    theta0, tw, t1s, lam = _v.finite_scalars(collective=collective, twist=twist, cyclic_sin=cyclic_sin,
+                                             inflow=inflow)
     return 0.5 * sigma * a * (theta0 * (1 / 3 + mu * mu / 2) + tw * (1 + mu * mu) / 4 + mu * t1s / 2 - lam / 2)
 
 

@@ -172,9 +172,8 @@ def blade_forcing(*, advance_ratio, collective=0.0, twist=0.0, cyclic_cos=0.0, c
     [('1', 1, -0.05), ('1', 2, 0.1), ('rate', 1, -1.0)]
     """
     mu = _v.nonnegative(_v.finite_scalar(advance_ratio, "advance_ratio"), "advance_ratio")
-    t0, tw, t1c, t1s = (_v.finite_scalar(v, n) for v, n in
-                        ((collective, "collective"), (twist, "twist"), (cyclic_cos, "cyclic_cos"),
-                         (cyclic_sin, "cyclic_sin")))
+    t0, tw, t1c, t1s = _v.finite_scalars(collective=collective, twist=twist, cyclic_cos=cyclic_cos,
+                                         cyclic_sin=cyclic_sin)
     if isinstance(inflow, LinearInflow):
         lam0, kx, ky = inflow.mean, inflow.kx, inflow.ky
     else:
