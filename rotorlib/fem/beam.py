@@ -195,6 +195,9 @@ class RotatingBeam:
         fixed = [0, 1] if self.root == "clamped" else [0]
         self._free = np.setdiff1d(np.arange(self.n_total), fixed)
         self._global = {k: self._scatter(v) for k, v in self._elements.items()}
+        # small models are solved densely: keep dense copies once
+        self._dense = ({k: m.toarray() for k, m in self._global.items()}
+                       if self._free.size <= _DENSE_LIMIT else None)
 
     def _scatter(self, element_matrices):
         rows = np.repeat(self._dofs, self.order + 1, axis=1).ravel()
@@ -233,8 +236,6 @@ class RotatingBeam:
     # -- modes ------------------------------------------------------------------------------------
     def _eigen(self, speed, n_modes):
         if self.n_dof <= _DENSE_LIMIT:
-            if not hasattr(self, "_dense"):
-                self._dense = {key: mat.toarray() for key, mat in self._global.items()}
             d = self._dense
             k = d["bending"] + speed**2 * d["centrifugal"]
             _, vecs = eigh(k, d["mass"], subset_by_index=[0, n_modes - 1])
