@@ -7,7 +7,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-import registry  # noqa: E402  (after the path insert)
+import registry  # after the path insert above
 
 
 def main():
