@@ -1,8 +1,13 @@
 """Packaging, import cost, lint, and the notebooks' hygiene."""
 
+import importlib
 import json
+import os
+import pkgutil
+import shutil
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -10,19 +15,95 @@ import pytest
 import rotorlib as rl
 
 ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "rotorlib"
 NOTEBOOKS = sorted((ROOT / "chapters").rglob("*.ipynb"))
+HEAVY = ("matplotlib", "ipywidgets", "mpmath")
+
+
+def _modules_on_disk(path=PACKAGE, prefix="rotorlib."):
+    """Every module and subpackage under ``path``, found by pkgutil without importing anything."""
+    for info in pkgutil.iter_modules([str(path)]):
+        yield prefix + info.name
+        if info.ispkg:
+            yield from _modules_on_disk(path / info.name, f"{prefix}{info.name}.")
+
+
+MODULES = sorted(_modules_on_disk())
+
+
+def test_modules_found_on_disk():
+    # guards the discovery itself: the helper must see nested modules, not only the top level
+    assert {"rotorlib.fem", "rotorlib.fem.beam", "rotorlib.aero.momentum", "rotorlib._validation"} <= set(MODULES)
 
 
 def test_import_does_not_pull_in_matplotlib_ipywidgets_or_mpmath():
-    code = ("import sys, rotorlib as rl\n"
-            "for m in ('vibration', 'beams', 'aero', 'flap', 'fem', 'results'): getattr(rl, m)\n"
-            "print(*(m in sys.modules for m in ('matplotlib', 'ipywidgets', 'mpmath')))")
+    # widgets may need ipywidgets (and matplotlib) when imported; nothing else may: plotting draws lazily,
+    # fem.series loads mpmath only for a series solve
+    light = [m for m in MODULES if m != "rotorlib.widgets" and not m.startswith("rotorlib.widgets.")]
+    code = ("import importlib, json, sys\n"
+            f"for m in {light!r}: importlib.import_module(m)\n"
+            f"print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.split() == ["False", "False", "False"]
+    assert json.loads(out) == [], f"importing rotorlib's modules (widgets aside) pulled in {out}"
 
 
-def test_submodules_listed():
-    assert {"aero", "beams", "fem", "flap", "plotting", "results", "vibration", "widgets"} <= set(dir(rl))
+def test_every_public_submodule_is_listed_and_reachable():
+    # the files on disk are the source of truth; rotorlib.__all__ / dir() must agree with them
+    on_disk = {i.name for i in pkgutil.iter_modules([str(PACKAGE)]) if not i.name.startswith("_")}
+    listed = set(rl.__all__)
+    assert on_disk - listed == set(), "public submodules missing from rotorlib.__all__"
+    assert on_disk <= set(dir(rl))
+    for name in sorted(on_disk):
+        assert getattr(rl, name) is importlib.import_module(f"rotorlib.{name}"), f"rl.{name}"
+    for name in sorted(listed):   # nothing stale: every listed name resolves
+        getattr(rl, name)
+
+
+def _build_wheel(tmp_path):
+    """Build the wheel from a copy of the sources, so no build/ or egg-info lands in the checkout.
+
+    No build isolation and no index: requirements.txt pins the setuptools this needs, so the test runs offline.
+    """
+    src = tmp_path / "src"
+    src.mkdir()
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy2(ROOT / name, src / name)
+    shutil.copytree(PACKAGE, src / "rotorlib", ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    dist = tmp_path / "dist"
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "-v", "--no-deps", "--no-build-isolation",
+                            "--no-index", "-w", str(dist), str(src)], capture_output=True, text=True, cwd=tmp_path)
+    assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
+    assert "deprecated" not in build.stdout + build.stderr, "the build warns about deprecated configuration"
+    (wheel,) = dist.glob("rotorlib-*.whl")
+    return wheel
+
+
+def test_wheel_ships_every_module_and_installs(tmp_path):
+    wheel = _build_wheel(tmp_path)
+    expected = {p.relative_to(ROOT).as_posix() for p in PACKAGE.rglob("*.py") if "__pycache__" not in p.parts}
+    with zipfile.ZipFile(wheel) as zf:
+        names = zf.namelist()
+        metadata = zf.read(next(n for n in names if n.endswith(".dist-info/METADATA"))).decode()
+    assert {n for n in names if n.endswith(".py")} == expected
+    assert "License-Expression: MIT" in metadata
+    print(f"{wheel.name}: {len(names)} files, {len(expected)} of them .py")
+
+    # a non-editable install: the wheel alone in a target directory, numpy/scipy from this environment
+    target = tmp_path / "site"
+    install = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-index",
+                              "--target", str(target), str(wheel)], capture_output=True, text=True, cwd=tmp_path)
+    assert install.returncode == 0, install.stdout[-3000:] + install.stderr[-3000:]
+    code = ("import importlib, json, pkgutil, rotorlib\n"
+            "def fail(name): raise ImportError(name)\n"
+            "mods = [m.name for m in pkgutil.walk_packages(rotorlib.__path__, 'rotorlib.', onerror=fail)]\n"
+            "for m in mods: importlib.import_module(m)\n"
+            "print(json.dumps({'file': rotorlib.__file__, 'modules': sorted(mods)}))")
+    env = {**os.environ, "PYTHONPATH": str(target)}
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, env=env)
+    assert run.returncode == 0, run.stderr[-3000:]
+    found = json.loads(run.stdout.splitlines()[-1])
+    assert Path(found["file"]).is_relative_to(target), f"imported {found['file']}, not the installed wheel"
+    assert found["modules"] == MODULES
 
 
 def test_ruff_is_clean():
