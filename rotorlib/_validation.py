@@ -11,14 +11,22 @@ from numbers import Real
 import numpy as np
 
 __all__ = [
+    "MAX_ADVANCE_RATIO",
+    "advance_ratio",
+    "angle",
     "as_float_array",
+    "boolean",
+    "bounded",
+    "bounded_int",
     "broadcast_shape",
     "finite_scalar",
     "finite_scalars",
     "nonnegative",
     "positive",
     "positive_int",
+    "real_array",
     "symmetric_matrix",
+    "unit_interval",
 ]
 
 
@@ -129,3 +137,77 @@ def symmetric_matrix(value, name, *, definite="positive"):
         if definite == "semi" and low < -1e-12 * scale:
             raise ValueError(f"{name} must be positive semi-definite (smallest eigenvalue {low:.3g})")
     return a
+
+
+def unit_interval(value, name):
+    """Finite scalar or array with every entry in [0, 1] (a position over the span or radius)."""
+    array = _scalar_or_array(value, name)
+    if np.any(np.asarray(array) < 0) or np.any(np.asarray(array) > 1):
+        raise ValueError(f"{name} must lie in [0, 1], got {_describe(value)}")
+    return array
+
+
+def bounded(value, name, low, high, *, unit="", why=""):
+    """A finite scalar in the closed interval [low, high]; the message gives the range and, if given, why."""
+    value = finite_scalar(value, name)
+    if not low <= value <= high:
+        reason = f" ({why})" if why else ""
+        raise ValueError(f"{name} must lie in [{low:g}, {high:g}]{unit}{reason}, got {value!r}")
+    return value
+
+
+#: The largest advance ratio the rotor models accept: beyond μ = 1 the whole retreating blade is in reverse flow,
+#: which none of them represents.
+MAX_ADVANCE_RATIO = 1.0
+
+
+def advance_ratio(value, name="advance_ratio"):
+    """μ in [0, MAX_ADVANCE_RATIO]."""
+    return bounded(value, name, 0.0, MAX_ADVANCE_RATIO, why="beyond μ = 1 the retreating blade is all in reverse flow")
+
+
+def angle(value, name):
+    """A pitch or disk angle in rad with |value| < π/2; the message reminds that angles are in radians."""
+    value = finite_scalar(value, name)
+    if not abs(value) < np.pi / 2:
+        raise ValueError(f"{name} must satisfy |{name}| < π/2 rad (angles are in radians: np.radians(degrees)), "
+                         f"got {value!r}")
+    return value
+
+
+def real_array(value, name):
+    """``value`` as a float ndarray of real numbers; NaN and infinities are allowed (plots draw them as gaps).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not real-numeric (strings, complex numbers, None, objects, ragged lists).
+    """
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}")
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}") from exc
+    if array.dtype == bool or not (np.issubdtype(array.dtype, np.integer) or np.issubdtype(array.dtype, np.floating)):
+        raise TypeError(
+            f"{name} must be a real number or an array of real numbers, got {_describe(value)} (dtype {array.dtype})"
+        )
+    return array.astype(float, copy=False)
+
+
+def boolean(value, name):
+    """A flag: ``True`` or ``False`` (numpy bools too); strings, numbers and None are refused."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {_describe(value)}")
+    return bool(value)
+
+
+def bounded_int(value, name, low, high, *, why=""):
+    """An int in [low, high]; bools and floats are refused and the message gives the range."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer in [{low}, {high}], got {_describe(value)}")
+    if not low <= value <= high:
+        reason = f" ({why})" if why else ""
+        raise ValueError(f"{name} must be an integer in [{low}, {high}]{reason}, got {value!r}")
+    return int(value)
