@@ -1,31 +1,127 @@
-"""Meta-tests: every public entry point is documented, and documents each of its parameters."""
+"""Meta-tests: every public entry point is documented, and its Parameters section matches its signature.
 
+Docstrings are parsed with numpydoc's docscrape, so a parameter counts as documented only when it is an entry
+of the Parameters section (a name that merely occurs in the prose does not count).
+"""
+
+import dataclasses
 import importlib
 import inspect
+import pkgutil
+import warnings
 
 import pytest
+from numpydoc.docscrape import ClassDoc, FunctionDoc
 
-MODULES = ["rotorlib.vibration", "rotorlib.beams", "rotorlib.aero", "rotorlib.flap", "rotorlib.fem",
-           "rotorlib.results", "rotorlib.plotting", "rotorlib.widgets"]
+import rotorlib
+
+
+def _public_modules():
+    # every module found by pkgutil, not a hard-coded list: a new chapter's module is covered from its first commit
+    yield rotorlib
+    for info in pkgutil.walk_packages(rotorlib.__path__, "rotorlib.", onerror=lambda name: 1 / 0):
+        if not any(part.startswith("_") for part in info.name.split(".")):
+            yield importlib.import_module(info.name)
+
+
+def _own_methods(cls):
+    """Public methods (and ``__call__``) defined on ``cls`` or on a rotorlib base class it inherits from."""
+    seen = {}
+    for klass in reversed(cls.__mro__):
+        if not klass.__module__.startswith("rotorlib"):
+            continue
+        for name, attr in vars(klass).items():
+            if name.startswith("_") and name != "__call__":
+                continue
+            if isinstance(attr, (classmethod, staticmethod)):
+                seen[name] = (attr.__func__, isinstance(attr, classmethod))
+            elif inspect.isfunction(attr):
+                seen[name] = (attr, True)
+            else:
+                seen.pop(name, None)   # a property or a value overrides a base method of that name
+    return seen
 
 
 def _public():
-    for name in MODULES:
-        module = importlib.import_module(name)
-        for attr in module.__all__:
+    found = {}
+    for module in _public_modules():
+        for attr in getattr(module, "__all__", ()):
             obj = getattr(module, attr)
-            if inspect.isfunction(obj) or inspect.isclass(obj):
-                yield f"{name}.{attr}", obj
+            if inspect.isfunction(obj):
+                found[f"{obj.__module__}.{obj.__qualname__}"] = ("function", obj, False)
+            elif inspect.isclass(obj) and obj.__module__.startswith("rotorlib"):
+                found[f"{obj.__module__}.{obj.__qualname__}"] = ("class", obj, False)
+                for name, (func, bound) in _own_methods(obj).items():
+                    found[f"{obj.__module__}.{obj.__qualname__}.{name}"] = ("method", func, bound)
+    return sorted(found.items())
 
 
-PUBLIC = sorted(dict(_public()).items())
+PUBLIC = _public()
+FUNCTIONS = [(name, obj, bound) for name, (kind, obj, bound) in PUBLIC if kind != "class"]
+CLASSES = [(name, obj) for name, (kind, obj, _) in PUBLIC if kind == "class"]
 
 
-@pytest.mark.parametrize(("name", "obj"), PUBLIC, ids=[p[0] for p in PUBLIC])
-def test_documented(name, obj):
-    doc = inspect.getdoc(obj)
-    assert doc and len(doc) > 20, f"{name} has no docstring"
-    if inspect.isfunction(obj):
-        undocumented = [p for p in inspect.signature(obj).parameters
-                        if p not in ("self", "fig", "ax", "axes") and not p.startswith("_") and p not in doc]
-        assert not undocumented, f"{name} does not mention its parameters {undocumented}"
+def _parse(parser, obj):
+    """Parse a docstring; numpydoc's warnings (unknown section, bad underline) fail the test."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        doc = parser(obj)
+    assert not caught, "; ".join(str(w.message) for w in caught)
+    return doc
+
+
+def _documented(doc, section):
+    names = []
+    for entry in doc[section]:
+        names += [n.strip().replace("\\", "") for n in entry.name.split(",") if n.strip()]
+    return names
+
+
+def _signature_names(obj, bound):
+    """The names a Parameters section must list: all but self/cls and private ``_name`` ones (internal hooks)."""
+    params = list(inspect.signature(obj).parameters.values())
+    if bound:   # self or cls
+        params = params[1:]
+    stars = {inspect.Parameter.VAR_POSITIONAL: "*", inspect.Parameter.VAR_KEYWORD: "**"}
+    return [stars.get(p.kind, "") + p.name for p in params if not p.name.startswith("_")]
+
+
+def test_discovery_finds_the_library():
+    # guards the walk itself: functions of nested modules, classes, methods and __call__ are all reached
+    names = {name for name, _ in PUBLIC}
+    assert len(FUNCTIONS) > 50 and len(CLASSES) > 5
+    assert {"rotorlib.vibration.pendulum.pendulum_period", "rotorlib.fem.beam.RotatingBeam",
+            "rotorlib.fem.beam.RotatingBeam.uniform"} <= names
+    assert any(name.endswith(".__call__") for name in names)
+
+
+@pytest.mark.parametrize(("name", "obj", "bound"), FUNCTIONS, ids=[f[0] for f in FUNCTIONS])
+def test_function_documents_exactly_its_parameters(name, obj, bound):
+    doc = _parse(FunctionDoc, obj)
+    assert "".join(doc["Summary"]).strip(), f"{name} has no summary line"
+    expected = _signature_names(obj, bound)
+    documented = _documented(doc, "Parameters")
+    if expected:
+        assert doc["Parameters"], f"{name} has no Parameters section"
+    missing = [p for p in expected if p not in documented]
+    extra = [p for p in documented if p not in expected]
+    assert not missing, f"{name}: parameters not in its Parameters section: {missing}"
+    assert not extra, f"{name}: documents parameters it does not have: {extra}"
+    assert len(documented) == len(set(documented)), f"{name}: a parameter is documented twice"
+
+
+@pytest.mark.parametrize(("name", "cls"), CLASSES, ids=[c[0] for c in CLASSES])
+def test_class_documents_its_constructor(name, cls):
+    doc = _parse(ClassDoc, cls)
+    assert "".join(doc["Summary"]).strip(), f"{name} has no summary line"
+    if issubclass(cls, BaseException):   # a warning or an error: raised by the library, not constructed by users
+        return
+    expected = _signature_names(cls, bound=False)
+    parameters = _documented(doc, "Parameters")
+    extra = [p for p in parameters if p not in expected]
+    assert not extra, f"{name}: documents constructor parameters it does not have: {extra}"
+    # a dataclass's fields are its constructor's parameters: Attributes may document them (and may also
+    # list derived properties); any other class documents them under Parameters
+    covered = parameters + (_documented(doc, "Attributes") if dataclasses.is_dataclass(cls) else [])
+    missing = [p for p in expected if p not in covered]
+    assert not missing, f"{name}: constructor parameters not documented: {missing}"

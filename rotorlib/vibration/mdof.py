@@ -34,6 +34,13 @@ def two_dof_matrices(m1, m2, k1, k2):
     Mass m1 is tied to the ground by k1 and to mass m2 by k2:
     ``M = diag(m1, m2)``, ``K = [[k1 + k2, -k2], [-k2, k2]]``.
 
+    Parameters
+    ----------
+    m1, m2 : float
+        The two masses (kg), positive.
+    k1, k2 : float
+        The spring from the ground to mass 1 and the spring between the masses (N/m).
+
     Examples
     --------
     >>> M, K = two_dof_matrices(1.0, 2.0, 3.0, 4.0)

@@ -77,6 +77,15 @@ def pendulum_response(t, *, length, amplitude, gravity=STANDARD_GRAVITY, linear=
 def pendulum_period(*, length, amplitude, gravity=STANDARD_GRAVITY):
     r"""Exact period :math:`4K(\sin^2(\theta_0/2))/\omega_0` in s (``ellipk`` takes the parameter m = k²).
 
+    Parameters
+    ----------
+    length : float
+        L in m.
+    amplitude : float
+        Release angle :math:`\theta_0` in rad, :math:`0 < |\theta_0| < \pi`.
+    gravity : float, optional
+        g in m/s².
+
     Examples
     --------
     >>> round(pendulum_period(length=1.0, amplitude=1e-6, gravity=1.0) / (2 * np.pi), 9)
