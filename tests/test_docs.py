@@ -16,10 +16,14 @@ from numpydoc.docscrape import ClassDoc, FunctionDoc
 import rotorlib
 
 
+def _unimportable(name):
+    raise ImportError(f"{name} cannot be imported")
+
+
 def _public_modules():
     # every module found by pkgutil, not a hard-coded list: a new chapter's module is covered from its first commit
     yield rotorlib
-    for info in pkgutil.walk_packages(rotorlib.__path__, "rotorlib.", onerror=lambda name: 1 / 0):
+    for info in pkgutil.walk_packages(rotorlib.__path__, "rotorlib.", onerror=_unimportable):
         if not any(part.startswith("_") for part in info.name.split(".")):
             yield importlib.import_module(info.name)
 
@@ -53,11 +57,15 @@ def _public():
                 found[f"{obj.__module__}.{obj.__qualname__}"] = ("class", obj, False)
                 for name, (func, bound) in _own_methods(obj).items():
                     found[f"{obj.__module__}.{obj.__qualname__}.{name}"] = ("method", func, bound)
+                for name, attr in vars(obj).items():
+                    if isinstance(attr, property) and not name.startswith("_"):
+                        found[f"{obj.__module__}.{obj.__qualname__}.{name}"] = ("property", attr, False)
     return sorted(found.items())
 
 
 PUBLIC = _public()
-FUNCTIONS = [(name, obj, bound) for name, (kind, obj, bound) in PUBLIC if kind != "class"]
+FUNCTIONS = [(name, obj, bound) for name, (kind, obj, bound) in PUBLIC if kind in ("function", "method")]
+PROPERTIES = [(name, obj) for name, (kind, obj, _) in PUBLIC if kind == "property"]
 CLASSES = [(name, obj) for name, (kind, obj, _) in PUBLIC if kind == "class"]
 
 
@@ -93,6 +101,14 @@ def test_discovery_finds_the_library():
     assert {"rotorlib.vibration.pendulum.pendulum_period", "rotorlib.fem.beam.RotatingBeam",
             "rotorlib.fem.beam.RotatingBeam.uniform"} <= names
     assert any(name.endswith(".__call__") for name in names)
+    assert PROPERTIES
+
+
+@pytest.mark.parametrize(("name", "prop"), PROPERTIES, ids=[p[0] for p in PROPERTIES])
+def test_property_has_a_summary(name, prop):
+    # a property takes no parameters; its docstring says what it returns ("ndarray: ω/Ω ...")
+    doc = (prop.__doc__ or "").strip()
+    assert doc and len(doc.splitlines()[0]) > 10, f"{name} has no summary line"
 
 
 @pytest.mark.parametrize(("name", "obj", "bound"), FUNCTIONS, ids=[f[0] for f in FUNCTIONS])
