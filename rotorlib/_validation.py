@@ -14,13 +14,19 @@ __all__ = [
     "MAX_ADVANCE_RATIO",
     "advance_ratio",
     "angle",
+    "angles",
     "as_float_array",
     "boolean",
     "bounded",
+    "bounded_array",
     "bounded_int",
     "broadcast_shape",
+    "callback_output",
+    "callback_values",
+    "choice",
     "finite_scalar",
     "finite_scalars",
+    "hub_offset",
     "nonnegative",
     "positive",
     "positive_int",
@@ -211,3 +217,56 @@ def bounded_int(value, name, low, high, *, why=""):
         reason = f" ({why})" if why else ""
         raise ValueError(f"{name} must be an integer in [{low}, {high}]{reason}, got {value!r}")
     return int(value)
+
+
+def bounded_array(value, name, low, high):
+    """A finite scalar or array with every entry in [low, high]."""
+    array = _scalar_or_array(value, name)
+    if np.any(np.asarray(array) < low) or np.any(np.asarray(array) > high):
+        raise ValueError(f"{name} must lie in [{low:g}, {high:g}], got {_describe(value)}")
+    return array
+
+
+def callback_values(values, name, shape):
+    """The output of a user callback, checked for a real dtype, the expected ``shape`` and finiteness."""
+    try:
+        array = np.asarray(values, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must return real numbers, got {_describe(values)}") from exc
+    if array.shape != tuple(shape):
+        try:
+            array = np.broadcast_to(array, shape)
+        except ValueError:
+            raise ValueError(f"{name} must return an array of shape {tuple(shape)}, got shape {array.shape}") from None
+    if not np.isfinite(array).all():
+        raise ValueError(f"{name} returned a value that is not finite")
+    return array
+
+
+def angles(**named):
+    """:func:`angle` of each keyword value (pitch angles in rad), as a list in keyword order."""
+    return [angle(value, name) for name, value in named.items()]
+
+
+def choice(value, name, options):
+    """One of ``options`` (strings); the message lists them."""
+    if not isinstance(value, str) or value not in options:
+        raise ValueError(f"{name} must be one of {', '.join(repr(o) for o in options)}; got {_describe(value)}")
+    return value
+
+
+def hub_offset(value, name="hub_offset"):
+    """e/R in [0, 1): a hinge offset or root cut-out over the radius (or e/L over the beam length)."""
+    value = nonnegative(finite_scalar(value, name), name)
+    if value >= 1:
+        raise ValueError(f"{name} must lie in [0, 1) (it is e/R), got {value!r}")
+    return value
+
+
+def callback_output(func, name, *args, shape):
+    """``func(*args)`` of a user callback, checked by :func:`callback_values`; a failure inside it names it."""
+    try:
+        out = func(*args)
+    except Exception as exc:  # the caller's own code: say which callback failed and how
+        raise ValueError(f"{name} raised {type(exc).__name__} when called: {exc}") from exc
+    return callback_values(out, name, shape)

@@ -12,7 +12,9 @@ for a central hinge without spring), the moment balance is
 
 with :math:`U_T = r + \mu\sin\psi`, :math:`U_P = \lambda + r\beta' + \mu\beta\cos\psi`
 and :math:`\theta = \theta_0 + \theta_{tw}r + \theta_{1c}\cos\psi + \theta_{1s}\sin\psi`.
-Carrying out the integral (inflow :math:`\lambda_0(1 + k_xr\cos\psi + k_yr\sin\psi)`):
+Carrying out the integral (inflow :math:`\lambda + \lambda_i(k_xr\cos\psi + k_yr\sin\psi)`, with
+:math:`\lambda = \mu\tan\alpha + \lambda_i` the mean and only the induced part :math:`\lambda_i`
+carrying the gradients):
 
 .. math::
     \beta'' + C(\psi)\beta' + K(\psi)\beta = F(\psi),
@@ -23,8 +25,8 @@ Carrying out the integral (inflow :math:`\lambda_0(1 + k_xr\cos\psi + k_yr\sin\p
     F &= \gamma\Big[(\theta_0 + \theta_{1c}\cos\psi + \theta_{1s}\sin\psi)
          \left(\tfrac18 + \tfrac{\mu}{3}\sin\psi + \tfrac{\mu^2}{4}\sin^2\psi\right)
        + \theta_{tw}\left(\tfrac1{10} + \tfrac{\mu}{4}\sin\psi + \tfrac{\mu^2}{6}\sin^2\psi\right)\\
-      &\qquad - \lambda_0\left(\tfrac16 + \tfrac{\mu}{4}\sin\psi\right)
-       - \lambda_0(k_x\cos\psi + k_y\sin\psi)\left(\tfrac18 + \tfrac{\mu}{6}\sin\psi\right)\Big].
+      &\qquad - \lambda\left(\tfrac16 + \tfrac{\mu}{4}\sin\psi\right)
+       - \lambda_i(k_x\cos\psi + k_y\sin\psi)\left(\tfrac18 + \tfrac{\mu}{6}\sin\psi\right)\Big].
 
 Small angles, no reverse-flow correction, no hinge offset or root cut-out.
 
@@ -42,10 +44,24 @@ from scipy.integrate import solve_ivp
 from . import _validation as _v
 from .results import LinearInflow, PeriodicResponse
 
-__all__ = ["FlappingBlade", "hover_flap_roots"]
+__all__ = ["FlappingBlade", "FlightCondition", "flight_condition", "hover_flap_roots"]
+
+#: Largest Lock number and rotating flap frequency accepted (real blades: γ 2-15, ν 1-1.2 for the flap mode).
+MAX_LOCK_NUMBER, MAX_FLAP_FREQUENCY = 100.0, 50.0
 
 
-def hover_flap_roots(lock_number, flap_frequency=1.0):
+def _lock(value):
+    return _v.bounded(value, "lock_number", 0.0, MAX_LOCK_NUMBER, why="real blades: 2-15")
+
+
+def _nu(value):
+    nu = _v.bounded(value, "flap_frequency", 0.0, MAX_FLAP_FREQUENCY, why="per rev; about 1-1.2 for the flap mode")
+    if nu == 0:
+        raise ValueError("flap_frequency must be positive (per rev), got 0.0")
+    return nu
+
+
+def hover_flap_roots(lock_number, *, flap_frequency=1.0):
     r"""Roots per rev of the hover flap equation :math:`\beta'' + \frac\gamma8\beta' + \nu^2\beta = 0`.
 
     :math:`s = -\gamma/16 \pm i\sqrt{\nu^2 - (\gamma/16)^2}`, a complex pair
@@ -55,17 +71,16 @@ def hover_flap_roots(lock_number, flap_frequency=1.0):
     Parameters
     ----------
     lock_number : float
-        γ ≥ 0.
+        γ in [0, 100].
     flap_frequency : float, optional
-        ν per rev (1 for a central hinge).
+        ν per rev, in (0, 50] (1 for a central hinge).
 
     Examples
     --------
     >>> hover_flap_roots(8.0)
     array([-0.5+0.8660254j, -0.5-0.8660254j])
     """
-    gamma = _v.nonnegative(_v.finite_scalar(lock_number, "lock_number"), "lock_number")
-    nu = _v.positive(_v.finite_scalar(flap_frequency, "flap_frequency"), "flap_frequency")
+    gamma, nu = _lock(lock_number), _nu(flap_frequency)
     d = gamma / 16.0
     if nu * nu >= d * d:
         w = np.sqrt(nu * nu - d * d)
@@ -78,8 +93,10 @@ def hover_flap_roots(lock_number, flap_frequency=1.0):
 class FlappingBlade:
     """A rigid, centrally hinged blade in hover or forward flight.
 
-    Parameters (all keyword, angles in rad)
-    ----------------------------------------
+    All parameters are keyword arguments; angles are in rad.
+
+    Parameters
+    ----------
     lock_number : float
         γ ≥ 0.
     flap_frequency : float
@@ -102,25 +119,31 @@ class FlappingBlade:
     inflow: object = 0.0
 
     def __post_init__(self):
-        for name in ("lock_number", "advance_ratio"):
-            object.__setattr__(self, name, _v.nonnegative(_v.finite_scalar(getattr(self, name), name), name))
-        object.__setattr__(self, "flap_frequency",
-                           _v.positive(_v.finite_scalar(self.flap_frequency, "flap_frequency"), "flap_frequency"))
+        object.__setattr__(self, "lock_number", _lock(self.lock_number))
+        object.__setattr__(self, "flap_frequency", _nu(self.flap_frequency))
+        object.__setattr__(self, "advance_ratio", _v.advance_ratio(self.advance_ratio))
         for name in ("collective", "twist", "cyclic_cos", "cyclic_sin"):
-            object.__setattr__(self, name, _v.finite_scalar(getattr(self, name), name))
+            object.__setattr__(self, name, _v.angle(getattr(self, name), name))
         if not isinstance(self.inflow, LinearInflow):
-            object.__setattr__(self, "inflow", _v.finite_scalar(self.inflow, "inflow"))
+            object.__setattr__(self, "inflow", _v.bounded(self.inflow, "inflow", -1.0, 1.0))
 
     def _inflow_parts(self):
+        """(λ, λi kx, λi ky): the mean inflow and the coefficients of r cos ψ and r sin ψ."""
         if isinstance(self.inflow, LinearInflow):
-            return self.inflow.mean, self.inflow.kx, self.inflow.ky
+            return (self.inflow.mean, *self.inflow.gradients)
         return self.inflow, 0.0, 0.0
 
     def coefficients(self, psi):
-        """C(ψ), K(ψ), F(ψ) of β'' + Cβ' + Kβ = F (see the module notes); arrays like ``psi``."""
+        """C(ψ), K(ψ), F(ψ) of β'' + Cβ' + Kβ = F (see the module notes); arrays like ``psi``.
+
+        Parameters
+        ----------
+        psi : array_like
+            Azimuth ψ (rad).
+        """
         psi = _v.as_float_array(psi, "psi")
         g, mu, nu = self.lock_number, self.advance_ratio, self.flap_frequency
-        lam, kx, ky = self._inflow_parts()
+        lam, gx, gy = self._inflow_parts()
         s, c = np.sin(psi), np.cos(psi)
         damping = g * (1 / 8 + mu * s / 6)
         stiffness = nu * nu + g * mu * c * (1 / 6 + mu * s / 4)
@@ -128,7 +151,7 @@ class FlappingBlade:
         force = g * (pitch * (1 / 8 + mu * s / 3 + mu * mu * s * s / 4)
                      + self.twist * (1 / 10 + mu * s / 4 + mu * mu * s * s / 6)
                      - lam * (1 / 6 + mu * s / 4)
-                     - lam * (kx * c + ky * s) * (1 / 8 + mu * s / 6))
+                     - (gx * c + gy * s) * (1 / 8 + mu * s / 6))
         return damping, stiffness, force
 
     def harmonic_balance(self, n_harmonics=6):
@@ -139,11 +162,16 @@ class FlappingBlade:
         trigonometric polynomials of degree 2, so a grid of 4N + 16 azimuths
         evaluates the projections exactly. The error falls geometrically with N.
 
+        Parameters
+        ----------
+        n_harmonics : int
+            N, the number of harmonics kept in the series.
+
         Returns
         -------
         PeriodicResponse
         """
-        n_h = _v.positive_int(n_harmonics, "n_harmonics")
+        n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, 200, why="20 reach round-off")
         m = 4 * n_h + 16
         psi = 2 * np.pi * np.arange(m) / m
         n = np.arange(1, n_h + 1)
@@ -168,14 +196,14 @@ class FlappingBlade:
     def classical_coefficients(self):
         r"""Closed-form β0, β1c, β1s of the first-harmonic theory (ν = 1 only).
 
-        With one harmonic, ν = 1, and inflow :math:`\lambda_0(1 + k_xr\cos\psi + k_yr\sin\psi)`:
+        With one harmonic, ν = 1, and inflow :math:`\lambda + \lambda_i(k_xr\cos\psi + k_yr\sin\psi)`:
 
         .. math::
             \beta_0 &= \gamma\left[\frac{\theta_0}{8}(1+\mu^2) + \theta_{tw}\left(\frac1{10} + \frac{\mu^2}{12}\right)
-                       + \frac{\mu\theta_{1s}}{6} - \frac{\lambda_0}{6} - \frac{\mu k_y\lambda_0}{12}\right],\\
-            \beta_{1c} &= -\frac{\tfrac83\mu\theta_0 + 2\mu\theta_{tw} - 2\mu\lambda_0 + (1 + \tfrac32\mu^2)\theta_{1s}
-                          - k_y\lambda_0}{1 - \mu^2/2},\\
-            \beta_{1s} &= \theta_{1c} - \frac{\tfrac43\mu\beta_0 + k_x\lambda_0}{1 + \mu^2/2}.
+                       + \frac{\mu\theta_{1s}}{6} - \frac{\lambda}{6} - \frac{\mu k_y\lambda_i}{12}\right],\\
+            \beta_{1c} &= -\frac{\tfrac83\mu\theta_0 + 2\mu\theta_{tw} - 2\mu\lambda + (1 + \tfrac32\mu^2)\theta_{1s}
+                          - k_y\lambda_i}{1 - \mu^2/2},\\
+            \beta_{1s} &= \theta_{1c} - \frac{\tfrac43\mu\beta_0 + k_x\lambda_i}{1 + \mu^2/2}.
 
         (Derived in the chapter notebook; Johnson 1980, Eq. 5.45, in its own sign
         conventions.) Returns ``(beta0, beta1c, beta1s)`` in rad.
@@ -184,31 +212,138 @@ class FlappingBlade:
             raise ValueError(f"classical_coefficients needs flap_frequency = 1, got {self.flap_frequency!r}; "
                              "use harmonic_balance(1) for the same truncation with a flap spring")
         g, mu = self.lock_number, self.advance_ratio
-        lam, kx, ky = self._inflow_parts()
+        lam, gx, gy = self._inflow_parts()
         t0, tw, t1c, t1s = self.collective, self.twist, self.cyclic_cos, self.cyclic_sin
         beta0 = g * (t0 * (1 + mu * mu) / 8 + tw * (1 / 10 + mu * mu / 12) + mu * t1s / 6 - lam / 6
-                     - mu * ky * lam / 12)
-        beta1c = -(8 / 3 * mu * t0 + 2 * mu * tw - 2 * mu * lam + (1 + 1.5 * mu * mu) * t1s - ky * lam) / (
+                     - mu * gy / 12)
+        beta1c = -(8 / 3 * mu * t0 + 2 * mu * tw - 2 * mu * lam + (1 + 1.5 * mu * mu) * t1s - gy) / (
             1 - mu * mu / 2)
-        beta1s = t1c - (4 / 3 * mu * beta0 + kx * lam) / (1 + mu * mu / 2)
+        beta1s = t1c - (4 / 3 * mu * beta0 + gx) / (1 + mu * mu / 2)
         return float(beta0), float(beta1c), float(beta1s)
 
     def integrate(self, psi, *, flap=0.0, flap_rate=0.0, rtol=1e-10, atol=1e-12):
         """Time integration of the flap equation from β(ψ0) = ``flap``, β'(ψ0) = ``flap_rate``.
 
-        ``psi`` is an increasing array of azimuths (rad) at which β is returned;
-        scipy's DOP853. Returns ``(beta, beta_rate)`` arrays.
+        Integrated with scipy's DOP853. Returns ``(beta, beta_rate)`` arrays.
+
+        Parameters
+        ----------
+        psi : array_like, shape (n,)
+            Increasing azimuths (rad), at least two; β is returned at each and ψ0 = ``psi[0]``.
+        flap : float
+            Initial flap angle β(ψ0) (rad).
+        flap_rate : float
+            Initial flap rate β'(ψ0) = dβ/dψ (rad per rad).
+        rtol, atol : float
+            Relative and absolute tolerances of the integrator.
         """
         psi = _v.as_float_array(psi, "psi")
         if psi.ndim != 1 or psi.size < 2 or np.any(np.diff(psi) <= 0):
             raise ValueError("psi must be an increasing 1-D array of at least two azimuths")
+        if psi[-1] - psi[0] > 2000 * np.pi:
+            raise ValueError(f"psi must span at most 1000 revolutions (2000π rad), got {psi[-1] - psi[0]:.3g} rad")
+        rtol = _v.bounded(rtol, "rtol", 1e-14, 1e-2)
+        atol = _v.bounded(atol, "atol", 1e-16, 1.0)
 
         def rhs(p, y):
             c, k, f = self.coefficients(p)
             return [y[1], f - c * y[1] - k * y[0]]
 
-        start = [_v.finite_scalar(flap, "flap"), _v.finite_scalar(flap_rate, "flap_rate")]
+        start = [_v.angle(flap, "flap"), _v.bounded(flap_rate, "flap_rate", -10.0, 10.0)]
         sol = solve_ivp(rhs, (psi[0], psi[-1]), start, t_eval=psi, method="DOP853", rtol=rtol, atol=atol)
         if not sol.success:
             raise RuntimeError(f"flap integration failed: {sol.message}")
         return sol.y[0], sol.y[1]
+
+
+@dataclass(frozen=True, eq=False)
+class FlightCondition:
+    """A flapping blade in an inflow that its own thrust induces.
+
+    Attributes
+    ----------
+    blade : FlappingBlade
+        The blade, its ``inflow`` the consistent linear inflow.
+    operating_point : ConsistentInflow
+        The thrust coefficient, the solidity and the inflow, solved together.
+    response : PeriodicResponse
+        The blade's periodic flapping in that inflow (harmonic balance).
+    """
+
+    blade: FlappingBlade
+    operating_point: object
+    response: PeriodicResponse
+
+    @property
+    def thrust_coefficient(self):
+        """float: :math:`C_T` of the blade-element thrust with the flapping included."""
+        return self.operating_point.thrust_coefficient
+
+    @property
+    def thrust_per_solidity(self):
+        """float: blade loading :math:`C_T/\\sigma`."""
+        return self.operating_point.thrust_per_solidity
+
+    @property
+    def coning(self):
+        """float: β0, the mean flap angle (rad)."""
+        return self.response.mean
+
+
+def flight_condition(*, lock_number, solidity, advance_ratio, collective, twist=0.0, cyclic_cos=0.0,
+                     cyclic_sin=0.0, disk_angle=0.0, flap_frequency=1.0, lift_slope=2 * np.pi, model="drees",
+                     n_harmonics=8):
+    r"""A rigid flapping blade whose inflow is the one its thrust induces.
+
+    The thrust of the flapping blade (:func:`~rotorlib.aero.rotor_coefficients`
+    with its flap response) and the momentum inflow
+    (:func:`~rotorlib.aero.linear_inflow`) are solved together by
+    :func:`~rotorlib.aero.consistent_inflow`, each thrust evaluation flapping
+    the blade in the current inflow by harmonic balance.
+
+    Parameters
+    ----------
+    lock_number : float
+        γ in [0, 100].
+    solidity : float
+        σ = N_b c/(πR).
+    advance_ratio : float
+        μ in [0, 1].
+    collective, twist, cyclic_cos, cyclic_sin : float
+        θ0, θtw, θ1c, θ1s in rad.
+    disk_angle : float, optional
+        Shaft (hub-plane) angle α in rad, positive tilted forward.
+    flap_frequency : float, optional
+        ν per rev.
+    lift_slope : float, optional
+        a, per rad (the same a as in the Lock number).
+    model : str, optional
+        Linear inflow model.
+    n_harmonics : int, optional
+        Harmonics of the flap response.
+
+    Returns
+    -------
+    FlightCondition
+
+    Examples
+    --------
+    >>> fc = flight_condition(lock_number=8.0, solidity=0.1, advance_ratio=0.0, collective=0.2, twist=-0.14)
+    >>> round(fc.thrust_per_solidity, 4), round(float(np.degrees(fc.coning)), 2)
+    (0.0344, 1.88)
+    """
+    from .aero import consistent_inflow
+
+    n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, 200)
+    blade_args = dict(lock_number=lock_number, flap_frequency=flap_frequency, advance_ratio=advance_ratio,
+                      collective=collective, twist=twist, cyclic_cos=cyclic_cos, cyclic_sin=cyclic_sin)
+    FlappingBlade(**blade_args)   # validates the blade's arguments once, by name
+
+    def flap(inflow):
+        return FlappingBlade(**blade_args, inflow=inflow).harmonic_balance(n_h)
+
+    point = consistent_inflow(solidity=solidity, collective=collective, twist=twist, cyclic_cos=cyclic_cos,
+                              cyclic_sin=cyclic_sin, advance_ratio=advance_ratio, disk_angle=disk_angle,
+                              lift_slope=lift_slope, model=model, flap=flap)
+    blade = FlappingBlade(**blade_args, inflow=point.inflow)
+    return FlightCondition(blade=blade, operating_point=point, response=blade.harmonic_balance(n_h))

@@ -24,8 +24,16 @@ __all__ = [
 def fourier_series(psi, mean, cos, sin, derivative=0):
     r""":math:`a_0 + \sum_n(a_n\cos n\psi + b_n\sin n\psi)`, or its ``derivative``-th ψ-derivative (0, 1, 2).
 
-    ``mean`` is :math:`a_0`; ``cos`` and ``sin`` hold :math:`a_n, b_n` for
-    n = 1..N; ``psi`` has any shape.
+    Parameters
+    ----------
+    psi : array_like
+        Azimuth ψ (rad), any shape.
+    mean : float
+        :math:`a_0`.
+    cos, sin : array_like, shape (N,)
+        :math:`a_n` and :math:`b_n` for n = 1..N.
+    derivative : {0, 1, 2}
+        Order of the ψ-derivative returned.
     """
     psi = np.asarray(psi, dtype=float)
     n = np.arange(1, np.size(cos) + 1)
@@ -69,6 +77,13 @@ class FrequencyResponse:
         """Draw D(β) (the book's Fig. 1.7) and, if ``phase``, φ(β) below it.
 
         Returns the Axes (a pair when ``phase`` is true).
+
+        Parameters
+        ----------
+        axes : Axes or pair of Axes, optional
+            Where to draw (two Axes when ``phase``); new ones when None.
+        phase : bool
+            Also draw the phase angle φ(β) in degrees.
         """
         from . import plotting
 
@@ -100,11 +115,25 @@ class ModalAnalysis:
         return self.frequencies / (2 * np.pi)
 
     def to_modal(self, x):
-        r"""Modal coordinates :math:`q = \Phi^T M x` of physical ones (last axis)."""
+        r"""Modal coordinates :math:`q = \Phi^T M x` of physical ones (last axis).
+
+        Parameters
+        ----------
+        x : array_like, shape (..., n)
+            Physical coordinates, one degree of freedom per entry of the last axis.
+        """
         return np.asarray(x) @ (self.mass @ self.modes)
 
     def plot(self, ax=None, *, labels=None):
-        """Bar chart of the mode shapes, one group of bars per degree of freedom."""
+        """Bar chart of the mode shapes, one group of bars per degree of freedom.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        labels : list of str, optional
+            Names of the degrees of freedom.
+        """
         from . import plotting
 
         return plotting.mode_components(self, ax=ax, labels=labels)
@@ -140,30 +169,60 @@ class InflowSolution:
 
 @dataclass(frozen=True, eq=False)
 class LinearInflow:
-    r"""Linear inflow :math:`\lambda(r, \psi) = \lambda_0(1 + k_x r\cos\psi + k_y r\sin\psi)`.
+    r"""Linear inflow :math:`\lambda(r, \psi) = \mu\tan\alpha + \lambda_i(1 + k_x r\cos\psi + k_y r\sin\psi)`.
+
+    The free-stream part :math:`\mu\tan\alpha` is uniform over the disk; only
+    the induced part :math:`\lambda_i` carries the gradients (Johnson 1980,
+    Section 4.1; Leishman 2002, Section 3.5).
 
     Attributes
     ----------
-    mean : float
-        λ0, the uniform (momentum) value.
+    uniform : float
+        μ tan α, the free-stream part (positive down through a disk tilted forward).
+    induced : float
+        λi, the mean induced inflow (momentum theory).
     kx, ky : float
-        Longitudinal and lateral gradients.
+        Longitudinal and lateral gradients of the induced part.
     model : str
         Name of the model that gave kx and ky.
     wake_skew : float
-        Wake skew angle χ = atan(μ/λ0) in rad.
+        Wake skew angle χ = atan(μ/λ) in rad, from the total mean inflow λ.
     """
 
-    mean: float
+    uniform: float
+    induced: float
     kx: float
     ky: float
     model: str
     wake_skew: float
 
+    @property
+    def mean(self):
+        """float: λ = μ tan α + λi, the disk average of the total inflow (the gradient terms average to zero)."""
+        return self.uniform + self.induced
+
+    @property
+    def gradients(self):
+        """(float, float): λi kx and λi ky, the coefficients of r cos ψ and r sin ψ in λ(r, ψ)."""
+        return self.induced * self.kx, self.induced * self.ky
+
     def __call__(self, r, psi):
-        """λ at radius r (over R) and azimuth ψ (rad); broadcasts."""
-        r, psi = np.asarray(r, dtype=float), np.asarray(psi, dtype=float)
-        return self.mean * (1.0 + self.kx * r * np.cos(psi) + self.ky * r * np.sin(psi))
+        """λ at radius ``r`` (over R, in [0, 1]) and azimuth ``psi`` (rad); the two broadcast.
+
+        Parameters
+        ----------
+        r : float or array_like
+            Radial position over R, each in [0, 1].
+        psi : float or array_like
+            Azimuth in rad (ψ = 0 downstream).
+        """
+        from . import _validation as _v
+
+        r = _v.unit_interval(r, "r")
+        psi = _v.as_float_array(psi, "psi")
+        _v.broadcast_shape(r=r, psi=psi)
+        gx, gy = self.gradients
+        return self.uniform + self.induced + r * (gx * np.cos(psi) + gy * np.sin(psi))
 
 
 @dataclass(frozen=True, eq=False)
@@ -192,7 +251,15 @@ class PeriodicResponse:
         return self.cos.size
 
     def __call__(self, psi, derivative=0):
-        """β(ψ), or its ``derivative``-th derivative with respect to ψ (0, 1 or 2)."""
+        """β(ψ), or its ``derivative``-th derivative with respect to ψ (0, 1 or 2).
+
+        Parameters
+        ----------
+        psi : array_like
+            Azimuth ψ (rad), any shape.
+        derivative : {0, 1, 2}
+            Order of the ψ-derivative returned.
+        """
         return fourier_series(psi, self.mean, self.cos, self.sin, derivative)
 
 
@@ -224,7 +291,13 @@ class BeamModes:
     vectors: np.ndarray
 
     def plot(self, ax=None):
-        """Plot the mode shapes against x/L."""
+        """Plot the mode shapes against x/L.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        """
         from . import plotting
 
         return plotting.beam_mode_shapes(self, ax=ax)
@@ -259,6 +332,11 @@ class CampbellDiagram:
         """Speeds where a mode crosses an nP line ω̄ = nλ, by linear interpolation.
 
         Returns a list of ``(mode, n, speed, frequency)`` (mode 1-based).
+
+        Parameters
+        ----------
+        harmonics : iterable of int
+            The n of the nP lines searched (default 1..10).
         """
         out = []
         for n in harmonics:
@@ -272,7 +350,15 @@ class CampbellDiagram:
         return out
 
     def plot(self, ax=None, *, harmonics=range(1, 11)):
-        """Campbell diagram with the 1P..nP lines and their crossings marked."""
+        """Campbell diagram with the 1P..nP lines and their crossings marked.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        harmonics : iterable of int
+            The n of the nP lines drawn (default 1..10).
+        """
         from . import plotting
 
         return plotting.campbell_diagram(self, ax=ax, harmonics=harmonics)

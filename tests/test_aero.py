@@ -27,7 +27,7 @@ def test_hover_inflow():
 
 def test_climb_inflow_satisfies_momentum():
     # CT = 2 lambda (lambda - lambda_c)
-    lam = aero.climb_inflow(0.006, 0.05)
+    lam = aero.climb_inflow(0.006, climb_ratio=0.05)
     assert 2 * lam * (lam - 0.05) == pytest.approx(0.006, rel=1e-13)
 
 
@@ -38,7 +38,7 @@ def test_ideal_power():
 @settings(max_examples=150, deadline=None)
 @given(ct=st.floats(1e-4, 0.02), mu=st.floats(0.0, 0.5), alpha=st.floats(-0.2, 0.2))
 def test_newton_inflow_solves_glauert_and_matches_brentq(ct, mu, alpha):
-    sol = aero.forward_flight_inflow(ct, mu, alpha)
+    sol = aero.forward_flight_inflow(ct, advance_ratio=mu, disk_angle=alpha)
     assert sol.converged and sol.iterations <= 12
     assert abs(glauert(sol.inflow, ct, mu, alpha)) <= 1e-12
     # the root lies between mu tan(alpha) (f < 0 there) and that plus the hover value (f >= 0)
@@ -50,7 +50,7 @@ def test_newton_inflow_solves_glauert_and_matches_brentq(ct, mu, alpha):
 
 
 def test_newton_converges_quadratically():
-    sol = aero.forward_flight_inflow(0.006, 0.1, 0.02)
+    sol = aero.forward_flight_inflow(0.006, advance_ratio=0.1, disk_angle=0.02)
     h = sol.history
     assert sol.iterations >= 3
     # e_{n+1} ~ C e_n^2: the ratio log e_{n+1} / log e_n approaches 2
@@ -59,44 +59,107 @@ def test_newton_converges_quadratically():
 
 
 def test_hover_limit_and_high_speed_limit():
-    assert aero.forward_flight_inflow(0.006, 0.0).inflow == pytest.approx(np.sqrt(0.003), rel=1e-14)
-    assert aero.forward_flight_inflow(0.006, 1e-9).inflow == pytest.approx(np.sqrt(0.003), rel=1e-9)
+    assert aero.forward_flight_inflow(0.006, advance_ratio=0.0).inflow == pytest.approx(np.sqrt(0.003), rel=1e-14)
+    assert aero.forward_flight_inflow(0.006, advance_ratio=1e-9).inflow == pytest.approx(np.sqrt(0.003), rel=1e-9)
     # at high speed lambda_i -> CT / (2 mu)
-    assert aero.forward_flight_inflow(0.006, 0.5).induced == pytest.approx(0.006 / 1.0, rel=2e-3)
-    assert aero.forward_flight_inflow(0.0, 0.3, 0.1).inflow == pytest.approx(0.3 * np.tan(0.1), rel=1e-15)
+    assert aero.forward_flight_inflow(0.006, advance_ratio=0.5).induced == pytest.approx(0.006 / 1.0, rel=2e-3)
+    free = aero.forward_flight_inflow(0.0, advance_ratio=0.3, disk_angle=0.1).inflow
+    assert free == pytest.approx(0.3 * np.tan(0.1), rel=1e-15)
 
 
 def test_non_convergence_is_reported():
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        sol = aero.forward_flight_inflow(0.006, 0.1, 0.02, max_iter=1)
+        sol = aero.forward_flight_inflow(0.006, advance_ratio=0.1, disk_angle=0.02, max_iter=1)
     assert not sol.converged and sol.iterations == 1
     assert any(issubclass(w.category, aero.ConvergenceWarning) for w in caught)
 
 
 def test_linear_inflow_models():
     mu, ct, alpha = 0.25, 0.006, 0.05
-    lam = aero.forward_flight_inflow(ct, mu, alpha).inflow
+    lam = aero.forward_flight_inflow(ct, advance_ratio=mu, disk_angle=alpha).inflow
     chi = np.arctan(mu / lam)
-    drees = aero.linear_inflow(ct, mu, alpha)
+    drees = aero.linear_inflow(ct, advance_ratio=mu, disk_angle=alpha)
     # Drees as Johnson (1980) writes it, and as Leishman (2002) writes it: the same number
     johnson = 4 / 3 * ((1 - 1.8 * mu**2) * np.sqrt(1 + (lam / mu) ** 2) - lam / mu)
     leishman = 4 / 3 * (1 - np.cos(chi) - 1.8 * mu**2) / np.sin(chi)
     assert drees.kx == pytest.approx(johnson, rel=1e-12) and drees.kx == pytest.approx(leishman, rel=1e-12)
     assert drees.ky == pytest.approx(-2 * mu)
-    book = aero.linear_inflow(ct, mu, alpha, model="drees-book")
+    book = aero.linear_inflow(ct, advance_ratio=mu, disk_angle=alpha, model="drees-book")
     assert book.kx - drees.kx == pytest.approx(2.4 * mu * lam, rel=1e-10)
-    assert aero.linear_inflow(ct, mu, alpha, model="coleman").kx == pytest.approx(np.tan(chi / 2))
-    assert aero.linear_inflow(ct, mu, alpha, model="white-blake").kx == pytest.approx(np.sqrt(2) * np.sin(chi))
-    assert aero.linear_inflow(ct, mu, alpha, model="pitt-peters").kx == pytest.approx(15 * np.pi / 23 * np.tan(chi / 2))
-    assert aero.linear_inflow(ct, mu, alpha, model="howlett").kx == pytest.approx(np.sin(chi) ** 2)
-    # the linear distribution keeps the mean: its disk average is lambda_0
-    r, psi = np.meshgrid(np.linspace(0, 1, 11), np.linspace(0, 2 * np.pi, 64, endpoint=False))
-    assert np.average(drees(r, psi), weights=r) == pytest.approx(lam, rel=1e-12)
+    def kx(model):
+        return aero.linear_inflow(ct, advance_ratio=mu, disk_angle=alpha, model=model).kx
+
+    assert kx("coleman") == pytest.approx(np.tan(chi / 2))
+    assert kx("white-blake") == pytest.approx(np.sqrt(2) * np.sin(chi))
+    assert kx("pitt-peters") == pytest.approx(15 * np.pi / 23 * np.tan(chi / 2))
+    assert kx("howlett") == pytest.approx(np.sin(chi) ** 2)
+
+
+def test_linear_inflow_gradient_acts_on_the_induced_part_only():
+    # lambda(r, psi) = mu tan(alpha) + lambda_i (1 + kx r cos psi + ky r sin psi): the free stream is uniform over
+    # the disk (Johnson 1980, Eq. 4.34; Leishman 2002, Sec. 3.5). Evaluated here from its parts, not from the result.
+    ct, mu, alpha = 0.006, 0.35, np.radians(3.0)
+    lam = aero.forward_flight_inflow(ct, advance_ratio=mu, disk_angle=alpha).inflow
+    free = mu * np.tan(alpha)
+    induced = lam - free
+    kx = 4 / 3 * ((1 - 1.8 * mu**2) * np.sqrt(1 + (lam / mu) ** 2) - lam / mu)   # Drees, as Johnson writes it
+    ky = -2 * mu
+    r, psi = np.meshgrid(np.linspace(0, 1, 11), np.linspace(0, 2 * np.pi, 37))
+    expected = free + induced * (1 + kx * r * np.cos(psi) + ky * r * np.sin(psi))
+    lin = aero.linear_inflow(ct, advance_ratio=mu, disk_angle=alpha)
+    assert lin(r, psi) == pytest.approx(expected, rel=1e-13, abs=1e-16)
+    assert (lin.uniform, lin.induced, lin.mean) == pytest.approx((free, induced, lam), rel=1e-14)
+    # the case discriminates: the gradient applied to the whole inflow differs by far more than 10 %
+    whole = lam * (1 + kx * r * np.cos(psi) + ky * r * np.sin(psi))
+    assert np.max(np.abs(whole - expected) / np.abs(expected)) > 0.5
+    assert free / lam > 0.6   # the free stream is about two thirds of the inflow here
+
+
+@pytest.mark.parametrize("model", sorted(aero.INFLOW_MODELS))
+def test_hover_at_zero_thrust_has_zero_gradients(model):
+    lin = aero.linear_inflow(0.0, advance_ratio=0.0, model=model)
+    assert (lin.uniform, lin.induced, lin.kx, lin.ky) == (0.0, 0.0, 0.0, 0.0)
+    assert lin(np.linspace(0, 1, 5), 1.0) == pytest.approx(np.zeros(5), abs=0.0)
+
+
+def test_consistent_inflow_in_hover_matches_the_closed_form():
+    # hover, uniform inflow: 2 s^2 + (sigma a / 4) s - (sigma a / 2)(theta0/3 + theta_tw/4) = 0 with s = sqrt(CT/2),
+    # from C_T = (sigma a/2)(theta0/3 + theta_tw/4 - lambda/2) and lambda = sqrt(C_T/2) (Johnson 1980, Sec. 2.4)
+    sigma, a, t0, tw = 0.08, 5.7, np.radians(12.0), np.radians(-8.0)
+    k = sigma * a / 2 * (t0 / 3 + tw / 4)
+    s = (-sigma * a / 4 + np.sqrt((sigma * a / 4) ** 2 + 8 * k)) / 4
+    op = aero.consistent_inflow(solidity=sigma, lift_slope=a, collective=t0, twist=tw, advance_ratio=0.0)
+    assert op.thrust_coefficient == pytest.approx(2 * s * s, rel=1e-13)
+    assert op.inflow.mean == pytest.approx(s, rel=1e-13) and op.converged and op.residual < 1e-17
+
+
+@pytest.mark.parametrize("model", ["uniform", "drees"])
+def test_consistent_inflow_satisfies_both_equations(model):
+    kw = dict(solidity=0.1, collective=np.radians(8.5), twist=np.radians(-8.0), cyclic_sin=np.radians(-5.4),
+              advance_ratio=0.3)
+    op = aero.consistent_inflow(**kw, cyclic_cos=np.radians(1.8), disk_angle=np.radians(-3.9), lift_slope=5.7,
+                                model=model)
+    ct = op.thrust_coefficient
+    assert ct > 0 and op.thrust_per_solidity == pytest.approx(ct / 0.1)
+    # momentum: Glauert's equation at that thrust (Eq. 1.77, written out here)
+    lam = op.inflow.mean
+    assert lam - 0.3 * np.tan(np.radians(-3.9)) - ct / (2 * np.hypot(0.3, lam)) == pytest.approx(0.0, abs=1e-15)
+    # blade elements: the closed-form thrust of linear theory; with linear inflow the lateral gradient adds
+    # -<int lambda_i ky r sin(psi) (r + mu sin(psi)) dr> = -lambda_i ky mu / 4 (the longitudinal one averages out)
+    closed = aero.thrust_coefficient_linear(**kw, lift_slope=5.7, inflow=lam)
+    closed -= 0.5 * 0.1 * 5.7 * op.inflow.induced * op.inflow.ky * 0.3 / 4
+    assert ct == pytest.approx(closed, rel=1e-12)
+
+
+def test_consistent_inflow_refuses_controls_without_thrust():
+    with pytest.raises(ValueError, match="no positive thrust"):
+        aero.consistent_inflow(solidity=0.1, collective=np.radians(8.5), twist=np.radians(-8.0),
+                               cyclic_sin=np.radians(-5.4), advance_ratio=0.3, disk_angle=np.radians(3.9))
 
 
 def test_drees_hover_limit_is_smooth():
-    assert aero.linear_inflow(0.006, 1e-8).kx == pytest.approx(0.0, abs=1e-5)
+    assert aero.linear_inflow(0.006, advance_ratio=1e-8).kx == pytest.approx(0.0, abs=1e-5)
 
 
 def test_section_loads_small_angle_limit():
@@ -140,16 +203,19 @@ def test_bemt_ideal_twist_gives_uniform_inflow():
 BAD = [
     (lambda: aero.hover_inflow(-0.001), ValueError, "thrust_coefficient must be non-negative"),
     (lambda: aero.hover_inflow(np.nan), ValueError, "thrust_coefficient must be finite"),
-    (lambda: aero.forward_flight_inflow(0.005, -0.1), ValueError, "advance_ratio must be non-negative"),
-    (lambda: aero.forward_flight_inflow(0.005, 0.1, 2.0), ValueError, "disk_angle must satisfy"),
-    (lambda: aero.forward_flight_inflow(0.005, 0.1, max_iter=0), ValueError, "max_iter must be a positive integer"),
-    (lambda: aero.forward_flight_inflow("x", 0.1), TypeError, "thrust_coefficient must be a real scalar"),
-    (lambda: aero.linear_inflow(0.005, 0.1, model="mangler"), ValueError, "'drees', 'drees-book', 'coleman'"),
-    (lambda: aero.climb_inflow(0.005, -0.01), ValueError, "climb_ratio must be non-negative"),
+    (lambda: aero.forward_flight_inflow(0.005, advance_ratio=-0.1), ValueError, "advance_ratio must lie in [0, 1]"),
+    (lambda: aero.forward_flight_inflow(0.005, advance_ratio=0.1, disk_angle=2.0), ValueError,
+     "disk_angle must satisfy"),
+    (lambda: aero.forward_flight_inflow(0.005, advance_ratio=0.1, max_iter=0), ValueError,
+     "max_iter must be a positive integer"),
+    (lambda: aero.forward_flight_inflow("x", advance_ratio=0.1), TypeError, "thrust_coefficient must be a real scalar"),
+    (lambda: aero.linear_inflow(0.005, advance_ratio=0.1, model="mangler"), ValueError,
+     "'drees', 'drees-book', 'coleman'"),
+    (lambda: aero.climb_inflow(0.005, climb_ratio=-0.01), ValueError, "climb_ratio must lie in [0, 1]"),
     (lambda: aero.rotor_coefficients(solidity=0.1, collective=0.1, inflow=0.05, root_cutout=1.0), ValueError,
-     "root_cutout must lie in [0, 1)"),
+     "root_cutout must lie in [0, 0.99]"),
     (lambda: aero.rotor_coefficients(solidity=-0.1, collective=0.1, inflow=0.05), ValueError,
-     "solidity must be positive"),
+     "solidity must lie in [0.0001, 1]"),
     (lambda: aero.rotor_coefficients(solidity=0.1, collective=0.1, inflow=np.inf), ValueError, "inflow must be finite"),
     (lambda: aero.bemt_inflow([0.5, 1.0], [0.1, 0.1, 0.1], solidity=0.1), ValueError, "shapes do not broadcast"),
 ]

@@ -15,7 +15,8 @@ from rotorlib import aero, fem, flap
 CONTROLS = dict(advance_ratio=0.3, collective=0.15, twist=-0.14, cyclic_cos=0.02, cyclic_sin=-0.08)
 
 
-@pytest.mark.parametrize("inflow", [0.04, aero.linear_inflow(0.006, 0.3, 0.05)], ids=["uniform", "drees"])
+@pytest.mark.parametrize("inflow", [0.04, aero.linear_inflow(0.006, advance_ratio=0.3, disk_angle=0.05)],
+                         ids=["uniform", "drees"])
 def test_one_mode_hinged_blade_is_the_rigid_flap_equation(inflow):
     lam, gamma = 8.0, 8.0
     beam = fem.RotatingBeam.uniform(root="hinged")

@@ -35,7 +35,7 @@ def periodic_by_shooting(blade, psi):
 
 @pytest.mark.parametrize("inflow", ["uniform", "drees"])
 def test_harmonic_balance_matches_shooting(inflow):
-    lam = aero.linear_inflow(0.007, 0.3, np.radians(5), model=inflow)
+    lam = aero.linear_inflow(0.007, advance_ratio=0.3, disk_angle=np.radians(5), model=inflow)
     blade = flap.FlappingBlade(**BLADE, inflow=lam)
     psi = np.linspace(0, 2 * np.pi, 181)
     ref = periodic_by_shooting(blade, psi)
@@ -53,7 +53,7 @@ def test_harmonic_balance_converges_geometrically():
 
 
 def test_classical_coefficients_are_the_one_harmonic_balance():
-    for inflow in (0.04, aero.linear_inflow(0.007, 0.3, np.radians(5))):
+    for inflow in (0.04, aero.linear_inflow(0.007, advance_ratio=0.3, disk_angle=np.radians(5))):
         blade = flap.FlappingBlade(**BLADE, inflow=inflow)
         hb = blade.harmonic_balance(1)
         b0, b1c, b1s = blade.classical_coefficients()
@@ -80,20 +80,20 @@ def test_time_integration_reaches_the_periodic_solution():
 @pytest.mark.parametrize(("gamma", "nu"), [(0.0, 1.0), (8.0, 1.0), (12.0, 1.15), (20.0, 1.0)])
 def test_hover_roots_are_state_matrix_eigenvalues(gamma, nu):
     eig = np.linalg.eigvals(np.array([[0.0, 1.0], [-nu * nu, -gamma / 8]]))
-    roots = flap.hover_flap_roots(gamma, nu)
+    roots = flap.hover_flap_roots(gamma, flap_frequency=nu)
     assert np.sort_complex(roots) == pytest.approx(np.sort_complex(eig), abs=1e-14)
 
 
 def test_bad_input():
-    with pytest.raises(ValueError, match="lock_number must be non-negative"):
+    with pytest.raises(ValueError, match=r"lock_number must lie in \[0, 100\]"):
         flap.FlappingBlade(lock_number=-1.0)
     with pytest.raises(ValueError, match="flap_frequency must be positive"):
-        flap.hover_flap_roots(8.0, 0.0)
+        flap.hover_flap_roots(8.0, flap_frequency=0.0)
     with pytest.raises(TypeError, match="collective must be a real scalar"):
         flap.FlappingBlade(lock_number=8.0, collective="8 deg")
     with pytest.raises(ValueError, match="inflow must be finite"):
         flap.FlappingBlade(lock_number=8.0, inflow=np.nan)
-    with pytest.raises(ValueError, match="n_harmonics must be a positive integer"):
+    with pytest.raises(ValueError, match=r"n_harmonics must be an integer in \[1, 200\]"):
         flap.FlappingBlade(lock_number=8.0).harmonic_balance(0)
     with pytest.raises(ValueError, match="needs flap_frequency = 1"):
         flap.FlappingBlade(lock_number=8.0, flap_frequency=1.1).classical_coefficients()
@@ -101,3 +101,40 @@ def test_bad_input():
         flap.FlappingBlade(lock_number=8.0).integrate([0.0, -1.0])
     with pytest.raises(ValueError, match="no unique periodic solution"):
         flap.FlappingBlade(lock_number=0.0, flap_frequency=1.0, collective=0.1).harmonic_balance(3)
+
+
+def test_flight_condition_thrust_with_flapping_matches_the_closed_form():
+    # Hub-plane thrust of a flapping blade, uniform inflow: the flap terms of U_P = lambda + r beta' + mu beta cos(psi)
+    # add -<int (r beta' + mu beta cos psi)(r + mu sin psi) dr> = -mu^2 beta_2s / 4 (first harmonics cancel;
+    # derived by hand, integrating by parts over the period), so C_T = C_T(linear theory) - (sigma a/2) mu^2 beta_2s/4.
+    sigma, a, mu = 0.1, 5.7, 0.35
+    kw = dict(collective=np.radians(9.3), twist=np.radians(-8.0), cyclic_sin=np.radians(-6.8))
+    fc = flap.flight_condition(lock_number=8.0, solidity=sigma, lift_slope=a, advance_ratio=mu,
+                               cyclic_cos=np.radians(1.8), disk_angle=np.radians(-4.2), model="uniform", **kw,
+                               n_harmonics=12)
+    lam = fc.blade.inflow.mean
+    closed = aero.thrust_coefficient_linear(solidity=sigma, lift_slope=a, advance_ratio=mu, inflow=lam, **kw)
+    closed -= sigma * a / 2 * mu**2 * fc.response.sin[1] / 4
+    assert fc.thrust_coefficient == pytest.approx(closed, rel=1e-12)
+    assert abs(fc.response.sin[1]) > 1e-4            # the correction is really exercised
+    assert fc.thrust_per_solidity > 0 and fc.coning > 0
+    # the blade flaps in the inflow its own thrust induces (Glauert's equation written out)
+    assert lam - mu * np.tan(np.radians(-4.2)) - fc.thrust_coefficient / (2 * np.hypot(mu, lam)) == pytest.approx(
+        0.0, abs=1e-15)
+
+
+def test_flap_forcing_uses_the_gradient_of_the_induced_part_only():
+    # F(psi) of the flap equation against a direct quadrature of gamma * 1/2 int (theta U_T^2 - U_P U_T) r dr with
+    # the inflow mu tan(alpha) + lambda_i (1 + kx r cos psi + ky r sin psi) built here from its parts
+    mu, alpha, gamma = 0.35, np.radians(3.0), 8.0
+    lin = aero.linear_inflow(0.006, advance_ratio=mu, disk_angle=alpha)
+    blade = flap.FlappingBlade(lock_number=gamma, advance_ratio=mu, collective=0.2, twist=-0.14, inflow=lin)
+    psi = np.linspace(0, 2 * np.pi, 13)
+    x, w = np.polynomial.legendre.leggauss(6)
+    r, w = 0.5 * (x + 1), 0.5 * w
+    rr, pp = np.meshgrid(r, psi)
+    lam = mu * np.tan(alpha) + lin.induced * (1 + lin.kx * rr * np.cos(pp) + lin.ky * rr * np.sin(pp))
+    ut = rr + mu * np.sin(pp)
+    theta = 0.2 - 0.14 * rr
+    direct = gamma * 0.5 * ((theta * ut**2 - lam * ut) * rr) @ w
+    assert blade.coefficients(psi)[2] == pytest.approx(direct, rel=1e-13, abs=1e-15)

@@ -13,7 +13,7 @@ CASES = [
     dict(advance_ratio=0.0, collective=0.12, twist=-0.1, inflow=0.05),
     dict(advance_ratio=0.35, collective=0.16, twist=-0.14, cyclic_cos=0.03, cyclic_sin=-0.1, inflow=0.02),
     dict(advance_ratio=0.3, collective=0.15, twist=-0.14, cyclic_cos=0.02, cyclic_sin=-0.08,
-         inflow=aero.linear_inflow(0.006, 0.3, 0.05)),
+         inflow=aero.linear_inflow(0.006, advance_ratio=0.3, disk_angle=0.05)),
 ]
 
 
@@ -63,7 +63,7 @@ def test_rigid_blade_limit_reproduces_the_flap_equation():
 
 
 def test_bad_input():
-    with pytest.raises(ValueError, match="advance_ratio must be non-negative"):
+    with pytest.raises(ValueError, match=r"advance_ratio must lie in \[0, 1\]"):
         aero.blade_forcing(advance_ratio=-0.1, inflow=0.05)
     with pytest.raises(TypeError, match="inflow must be a real scalar"):
         aero.blade_forcing(advance_ratio=0.1, inflow="drees")

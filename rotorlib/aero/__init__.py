@@ -5,7 +5,10 @@
 - :mod:`~rotorlib.aero.blade_element`: blade element velocities and loads,
   thrust and power by integration over the disk, blade element momentum theory;
 - :mod:`~rotorlib.aero.forcing`: the flap forcing of an elastic blade as a sum
-  of separable spanwise x azimuthal terms (Section 1.15).
+  of separable spanwise x azimuthal terms (Section 1.15);
+- :mod:`~rotorlib.aero.operating`: operating points whose thrust and inflow
+  are solved together (the blade-element thrust of the controls is the thrust
+  that induces the inflow).
 
 Everything is importable from ``rotorlib.aero`` directly.
 """
@@ -21,6 +24,7 @@ from .blade_element import (
 from .forcing import BladeForcing, SeparableTerm, blade_forcing
 from .momentum import (
     INFLOW_MODELS,
+    MAX_THRUST_COEFFICIENT,
     ConvergenceWarning,
     climb_inflow,
     forward_flight_inflow,
@@ -28,16 +32,20 @@ from .momentum import (
     ideal_power_coefficient,
     linear_inflow,
 )
+from .operating import ConsistentInflow, consistent_inflow
 
 __all__ = [
     "INFLOW_MODELS",
+    "MAX_THRUST_COEFFICIENT",
     "BladeForcing",
+    "ConsistentInflow",
     "ConvergenceWarning",
     "RotorCoefficients",
     "SeparableTerm",
     "bemt_inflow",
     "blade_forcing",
     "climb_inflow",
+    "consistent_inflow",
     "forward_flight_inflow",
     "hover_inflow",
     "ideal_power_coefficient",

@@ -38,9 +38,10 @@ __all__ = ["RotorCoefficients", "bemt_inflow", "rotor_coefficients", "section_lo
 
 
 def _inflow_at(inflow, r, psi):
+    shape = np.broadcast_shapes(np.shape(r), np.shape(psi))
     if callable(inflow):
-        return np.asarray(inflow(r, psi), dtype=float)
-    return np.broadcast_to(_v.finite_scalar(inflow, "inflow"), np.broadcast_shapes(np.shape(r), np.shape(psi)))
+        return _v.callback_values(inflow(r, psi), "inflow(r, psi)", shape)
+    return np.broadcast_to(_v.bounded(inflow, "inflow", -1.0, 1.0), shape)
 
 
 def section_velocities(r, psi, *, advance_ratio, inflow, flap=0.0, flap_rate=0.0):
@@ -49,13 +50,13 @@ def section_velocities(r, psi, *, advance_ratio, inflow, flap=0.0, flap_rate=0.0
     Parameters
     ----------
     r, psi : array_like
-        Radius over R and azimuth in rad (ψ = 0 downstream); broadcast together.
+        Radius over R in [0, 1] and azimuth in rad (ψ = 0 downstream); broadcast together.
     advance_ratio : float
-        μ.
+        μ in [0, 1].
     inflow : float or callable
         λ, uniform, or a function ``inflow(r, psi)`` such as :func:`~rotorlib.aero.linear_inflow`'s result.
     flap, flap_rate : float or array_like, optional
-        Flap angle β and its rate β' = dβ/dψ (rigid blade).
+        Flap angle β (|β| < π/2 rad) and its rate β' = dβ/dψ (|β'| ≤ 10 per rad) of a rigid blade.
 
     Examples
     --------
@@ -63,11 +64,12 @@ def section_velocities(r, psi, *, advance_ratio, inflow, flap=0.0, flap_rate=0.0
     >>> round(float(ut), 12), round(float(up), 12)
     (0.7, 0.05)
     """
-    r = _v.as_float_array(r, "r")
+    r = _v.bounded_array(r, "r", 0.0, 1.0)
     psi = _v.as_float_array(psi, "psi")
-    mu = _v.nonnegative(_v.finite_scalar(advance_ratio, "advance_ratio"), "advance_ratio")
-    beta = _v.as_float_array(flap, "flap")
-    beta_rate = _v.as_float_array(flap_rate, "flap_rate")
+    mu = _v.advance_ratio(advance_ratio)
+    beta = _v.bounded_array(flap, "flap", -np.pi / 2, np.pi / 2)
+    beta_rate = _v.bounded_array(flap_rate, "flap_rate", -10.0, 10.0)
+    _v.broadcast_shape(r=r, psi=psi, flap=beta, flap_rate=beta_rate)
     ut = r + mu * np.sin(psi)
     up = _inflow_at(inflow, r, psi) + r * beta_rate + mu * beta * np.cos(psi)
     return ut, up
@@ -85,13 +87,13 @@ def section_loads(ut, up, pitch, *, lift_slope=2 * np.pi, drag_coefficient=0.0, 
     Parameters
     ----------
     ut, up : array_like
-        Section velocities :math:`U_T, U_P` over ΩR (:func:`section_velocities`).
+        Section velocities :math:`U_T, U_P` over ΩR (:func:`section_velocities`), each within ±10.
     pitch : array_like
-        Section pitch θ in rad.
+        Section pitch θ in rad, |θ| < π/2.
     lift_slope : float, optional
-        a, per rad.
+        a, per rad, in [0.1, 10].
     drag_coefficient : float, optional
-        Profile drag coefficient :math:`C_d \ge 0`.
+        Profile drag coefficient :math:`C_d` in [0, 2].
     small_angle : bool, optional
         Use the linearized loads.
 
@@ -106,10 +108,12 @@ def section_loads(ut, up, pitch, *, lift_slope=2 * np.pi, drag_coefficient=0.0, 
     >>> round(float(fz), 12), round(float(fx), 12)
     (0.6, 0.0)
     """
-    ut, up = _v.as_float_array(ut, "ut"), _v.as_float_array(up, "up")
-    theta = _v.as_float_array(pitch, "pitch")
-    a = _v.positive(_v.finite_scalar(lift_slope, "lift_slope"), "lift_slope")
-    cd = _v.nonnegative(_v.finite_scalar(drag_coefficient, "drag_coefficient"), "drag_coefficient")
+    ut, up = _v.bounded_array(ut, "ut", -10.0, 10.0), _v.bounded_array(up, "up", -10.0, 10.0)
+    theta = _v.bounded_array(pitch, "pitch", -np.pi / 2, np.pi / 2)
+    _v.broadcast_shape(ut=ut, up=up, pitch=theta)
+    a = _v.bounded(lift_slope, "lift_slope", 0.1, 10.0, why="2π for a thin aerofoil")
+    cd = _v.bounded(drag_coefficient, "drag_coefficient", 0.0, 2.0)
+    small_angle = _v.boolean(small_angle, "small_angle")
     if small_angle:
         return a * (theta * ut * ut - up * ut), a * (theta * ut * up - up * up) + cd * ut * ut
     phi = np.arctan2(up, ut)
@@ -136,14 +140,15 @@ class RotorCoefficients:
 
 def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cyclic_sin=0.0, advance_ratio=0.0,
                        inflow, lift_slope=2 * np.pi, drag_coefficient=0.0, root_cutout=0.0, small_angle=False,
-                       n_radial=40, n_azimuth=48):
+                       flap=None, n_radial=40, n_azimuth=48):
     r"""Thrust and power coefficients by integrating the section loads over the disk.
 
     Pitch :math:`\theta = \theta_0 + \theta_{tw}r + \theta_{1c}\cos\psi + \theta_{1s}\sin\psi`
-    (rad); flapping is not included (a rigid, non-flapping disk). Gauss-Legendre
-    in r and the trapezoidal rule in ψ (spectrally accurate for periodic
-    integrands) integrate the polynomial-in-r, trigonometric-in-ψ loads of the
-    small-angle theory exactly.
+    (rad). Without ``flap`` the disk does not flap; with it, a rigid blade's
+    flap angle β(ψ) and rate β'(ψ) enter :math:`U_P` (hub-plane loads).
+    Gauss-Legendre in r and the trapezoidal rule in ψ (spectrally accurate for
+    periodic integrands) integrate the polynomial-in-r, trigonometric-in-ψ loads
+    of the small-angle theory exactly.
 
     Parameters
     ----------
@@ -159,8 +164,11 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
         Inner radius over R where the blade begins, in [0, 1).
     small_angle : bool
         Use the linearized section loads.
+    flap : callable, optional
+        ``flap(psi, derivative)``: the flap angle β (derivative 0) and its rate
+        β' (derivative 1), e.g. a :class:`~rotorlib.results.PeriodicResponse`.
     n_radial, n_azimuth : int
-        Quadrature points.
+        Quadrature points, each at most 2000.
 
     Returns
     -------
@@ -172,20 +180,24 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
     >>> round(c.thrust, 12)   # (σa/2)(θ0/3 - λ/2)
     0.0025
     """
-    sigma = _v.positive(_v.finite_scalar(solidity, "solidity"), "solidity")
-    cut = _v.nonnegative(_v.finite_scalar(root_cutout, "root_cutout"), "root_cutout")
-    if cut >= 1:
-        raise ValueError(f"root_cutout must lie in [0, 1), got {cut!r}")
-    n_radial = _v.positive_int(n_radial, "n_radial")
-    n_azimuth = _v.positive_int(n_azimuth, "n_azimuth")
-    theta0, tw, t1c, t1s = _v.finite_scalars(collective=collective, twist=twist, cyclic_cos=cyclic_cos,
-                                             cyclic_sin=cyclic_sin)
+    sigma = _v.bounded(solidity, "solidity", 1e-4, 1.0, why="real rotors: 0.03-0.15")
+    cut = _v.bounded(root_cutout, "root_cutout", 0.0, 0.99)
+    n_radial = _v.bounded_int(n_radial, "n_radial", 1, 2000)
+    n_azimuth = _v.bounded_int(n_azimuth, "n_azimuth", 1, 2000)
+    theta0, tw, t1c, t1s = _v.angles(collective=collective, twist=twist, cyclic_cos=cyclic_cos,
+                                     cyclic_sin=cyclic_sin)
+    if flap is not None and not callable(flap):
+        raise TypeError(f"flap must be callable as flap(psi, derivative), or None; got {flap!r}")
     x, w = np.polynomial.legendre.leggauss(n_radial)
     r = cut + 0.5 * (1 - cut) * (x + 1)
     w = 0.5 * (1 - cut) * w
     psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
     rr, pp = np.meshgrid(r, psi, indexing="ij")
-    ut, up = section_velocities(rr, pp, advance_ratio=advance_ratio, inflow=inflow)
+    beta = beta_rate = 0.0
+    if flap is not None:
+        beta = _v.callback_values(flap(pp, 0), "flap(psi, 0)", pp.shape)
+        beta_rate = _v.callback_values(flap(pp, 1), "flap(psi, 1)", pp.shape)
+    ut, up = section_velocities(rr, pp, advance_ratio=advance_ratio, inflow=inflow, flap=beta, flap_rate=beta_rate)
     pitch = theta0 + tw * rr + t1c * np.cos(pp) + t1s * np.sin(pp)
     fz, fx = section_loads(ut, up, pitch, lift_slope=lift_slope, drag_coefficient=drag_coefficient,
                            small_angle=small_angle)
@@ -221,11 +233,11 @@ def thrust_coefficient_linear(*, solidity, lift_slope, collective, twist=0.0, cy
     >>> round(thrust_coefficient_linear(solidity=0.1, lift_slope=6.0, collective=0.1, inflow=0.05), 12)
     0.0025
     """
-    sigma = _v.positive(_v.finite_scalar(solidity, "solidity"), "solidity")
-    a = _v.positive(_v.finite_scalar(lift_slope, "lift_slope"), "lift_slope")
-    mu = _v.nonnegative(_v.finite_scalar(advance_ratio, "advance_ratio"), "advance_ratio")
-    theta0, tw, t1s, lam = _v.finite_scalars(collective=collective, twist=twist, cyclic_sin=cyclic_sin,
-                                             inflow=inflow)
+    sigma = _v.bounded(solidity, "solidity", 1e-4, 1.0, why="real rotors: 0.03-0.15")
+    a = _v.bounded(lift_slope, "lift_slope", 0.1, 10.0, why="2π for a thin aerofoil")
+    mu = _v.advance_ratio(advance_ratio)
+    theta0, tw, t1s = _v.angles(collective=collective, twist=twist, cyclic_sin=cyclic_sin)
+    lam = _v.bounded(inflow, "inflow", -1.0, 1.0)
     return 0.5 * sigma * a * (theta0 * (1 / 3 + mu * mu / 2) + tw * (1 + mu * mu) / 4 + mu * t1s / 2 - lam / 2)
 
 
@@ -245,9 +257,9 @@ def bemt_inflow(r, pitch, *, solidity, lift_slope=2 * np.pi, climb_ratio=0.0):
     Parameters
     ----------
     r : array_like
-        Radii over R.
+        Radii over R, in [0, 1].
     pitch : array_like
-        θ at each ``r`` (rad).
+        θ at each ``r`` (rad), in [0, π/2): a section at negative pitch would need reverse flow.
     solidity, lift_slope : float
         σ and a.
     climb_ratio : float, optional
@@ -259,11 +271,11 @@ def bemt_inflow(r, pitch, *, solidity, lift_slope=2 * np.pi, climb_ratio=0.0):
     >>> bool(abs(lam[0] - lam[1]) < 1e-15)   # ideal twist theta ~ 1/r: uniform inflow
     True
     """
-    r = _v.as_float_array(r, "r")
-    theta = _v.as_float_array(pitch, "pitch")
+    r = _v.bounded_array(r, "r", 0.0, 1.0)
+    theta = _v.bounded_array(pitch, "pitch", 0.0, np.pi / 2)
     _v.broadcast_shape(r=r, pitch=theta)
-    sigma = _v.positive(_v.finite_scalar(solidity, "solidity"), "solidity")
-    a = _v.positive(_v.finite_scalar(lift_slope, "lift_slope"), "lift_slope")
-    lc = _v.nonnegative(_v.finite_scalar(climb_ratio, "climb_ratio"), "climb_ratio")
+    sigma = _v.bounded(solidity, "solidity", 1e-4, 1.0, why="real rotors: 0.03-0.15")
+    a = _v.bounded(lift_slope, "lift_slope", 0.1, 10.0, why="2π for a thin aerofoil")
+    lc = _v.bounded(climb_ratio, "climb_ratio", 0.0, 1.0)
     half_b = sigma * a / 16 - lc / 2
     return np.sqrt(half_b * half_b + sigma * a * theta * r / 8) - half_b

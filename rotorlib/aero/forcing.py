@@ -20,7 +20,8 @@ trigonometric polynomial in ψ. The terms multiplying :math:`\bar w^*` and
 :math:`\bar w'` become the motion-dependent aerodynamic damping and stiffness
 matrices of Section 2.14; the rest is the load vector. Pitch
 :math:`\theta = \theta_0 + \theta_{tw}r + \theta_{1c}\cos\psi + \theta_{1s}\sin\psi`
-and inflow :math:`\lambda_0(1 + k_xr\cos\psi + k_yr\sin\psi)` (uniform when
+and inflow :math:`\lambda + \lambda_i(k_xr\cos\psi + k_yr\sin\psi)` (λ the mean, λi its induced
+part; uniform when
 :math:`k_x = k_y = 0`).
 
 References
@@ -64,22 +65,46 @@ class SeparableTerm:
     sin: np.ndarray
 
     def azimuthal(self, psi):
-        """A(ψ) at the azimuths ``psi`` (rad)."""
-        return fourier_series(psi, self.mean, self.cos, self.sin)
+        """A(ψ) at the azimuths ``psi`` (rad).
+
+        Parameters
+        ----------
+        psi : array_like
+            Azimuth ψ (rad).
+        """
+        return fourier_series(_v.as_float_array(psi, "psi"), self.mean, self.cos, self.sin)
 
     def spanwise(self, r):
-        """r**p at the radii ``r`` (over R)."""
-        return np.asarray(r, dtype=float) ** self.power
+        """r**p at the radii ``r`` (over R).
+
+        Parameters
+        ----------
+        r : array_like
+            Radial position r = x/R, in [0, 1].
+        """
+        return _v.unit_interval(r, "r") ** self.power
 
 
 @dataclass(frozen=True, eq=False)
 class BladeForcing:
-    """The forcing of Eq. (1.120) as a tuple of :class:`SeparableTerm`."""
+    """The forcing of Eq. (1.120) as a tuple of :class:`SeparableTerm`.
+
+    Attributes
+    ----------
+    terms : tuple of SeparableTerm
+        The separable terms whose sum is the forcing.
+    """
 
     terms: tuple
 
     def select(self, multiplies):
-        """The terms that multiply ``"1"``, ``"rate"`` or ``"slope"``."""
+        r"""The terms that multiply ``"1"``, ``"rate"`` or ``"slope"``.
+
+        Parameters
+        ----------
+        multiplies : {"1", "rate", "slope"}
+            Which factor the selected terms multiply: the load itself, :math:`\bar w^*` or :math:`\bar w'`.
+        """
         if multiplies not in ("1", "rate", "slope"):
             raise ValueError(f"multiplies must be '1', 'rate' or 'slope', got {multiplies!r}")
         return tuple(t for t in self.terms if t.multiplies == multiplies)
@@ -87,10 +112,21 @@ class BladeForcing:
     def evaluate(self, r, psi, *, rate=0.0, slope=0.0):
         r"""F(r, ψ) in units of :math:`\tfrac12\rho ca(\Omega R)^2`.
 
-        ``rate`` is :math:`\bar w^*` and ``slope`` is :math:`\bar w'` at the same points.
+        Parameters
+        ----------
+        r : array_like
+            Radial position r = x/R, in [0, 1].
+        psi : array_like
+            Azimuth ψ (rad), broadcast against ``r``.
+        rate : float or array_like, optional
+            :math:`\bar w^*`, the nondimensional flap rate at the same points (default 0), within ±10.
+        slope : float or array_like, optional
+            :math:`\bar w'`, the flap slope at the same points (default 0), within ±10.
         """
-        r, psi = np.asarray(r, dtype=float), np.asarray(psi, dtype=float)
-        factor = {"1": 1.0, "rate": np.asarray(rate, dtype=float), "slope": np.asarray(slope, dtype=float)}
+        r, psi = _v.unit_interval(r, "r"), _v.as_float_array(psi, "psi")
+        rate, slope = _v.bounded_array(rate, "rate", -10.0, 10.0), _v.bounded_array(slope, "slope", -10.0, 10.0)
+        _v.broadcast_shape(r=r, psi=psi, rate=rate, slope=slope)
+        factor = {"1": 1.0, "rate": np.asarray(rate), "slope": np.asarray(slope)}
         return sum(t.spanwise(r) * t.azimuthal(psi) * factor[t.multiplies] for t in self.terms)
 
 
@@ -153,7 +189,7 @@ def blade_forcing(*, advance_ratio, collective=0.0, twist=0.0, cyclic_cos=0.0, c
     Parameters
     ----------
     advance_ratio : float
-        μ ≥ 0.
+        μ in [0, 1].
     collective, twist, cyclic_cos, cyclic_sin : float
         θ0, θtw, θ1c, θ1s in rad.
     inflow : float or LinearInflow
@@ -171,16 +207,15 @@ def blade_forcing(*, advance_ratio, collective=0.0, twist=0.0, cyclic_cos=0.0, c
     >>> [(t.multiplies, t.power, round(t.mean, 12)) for t in f.terms]
     [('1', 1, -0.05), ('1', 2, 0.1), ('rate', 1, -1.0)]
     """
-    mu = _v.nonnegative(_v.finite_scalar(advance_ratio, "advance_ratio"), "advance_ratio")
-    t0, tw, t1c, t1s = _v.finite_scalars(collective=collective, twist=twist, cyclic_cos=cyclic_cos,
-                                         cyclic_sin=cyclic_sin)
+    mu = _v.advance_ratio(advance_ratio)
+    t0, tw, t1c, t1s = _v.angles(collective=collective, twist=twist, cyclic_cos=cyclic_cos, cyclic_sin=cyclic_sin)
     if isinstance(inflow, LinearInflow):
-        lam0, kx, ky = inflow.mean, inflow.kx, inflow.ky
+        lam0, (gx, gy) = inflow.mean, inflow.gradients
     else:
-        lam0, kx, ky = _v.finite_scalar(inflow, "inflow"), 0.0, 0.0
+        lam0, gx, gy = _v.bounded(inflow, "inflow", -1.0, 1.0), 0.0, 0.0
     ut = _add(_radius(), _trig(sin=mu))
     theta = _add(_const(t0), _scale(_radius(), tw), _trig(cos=t1c, sin=t1s))
-    lam = _add(_const(lam0), _mul(_radius(), _trig(cos=lam0 * kx, sin=lam0 * ky)))
+    lam = _add(_const(lam0), _mul(_radius(), _trig(cos=gx, sin=gy)))
     load = _add(_mul(theta, _mul(ut, ut)), _scale(_mul(lam, ut), -1.0))
     rate = _scale(ut, -1.0)
     slope = _scale(_mul(_trig(cos=mu), ut), -1.0)

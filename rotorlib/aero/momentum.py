@@ -26,6 +26,7 @@ from ..results import InflowSolution, LinearInflow
 
 __all__ = [
     "INFLOW_MODELS",
+    "MAX_THRUST_COEFFICIENT",
     "ConvergenceWarning",
     "climb_inflow",
     "forward_flight_inflow",
@@ -39,8 +40,13 @@ class ConvergenceWarning(RuntimeWarning):
     """An iterative solver stopped before reaching its tolerance."""
 
 
+#: The largest thrust coefficient accepted: real rotors stay below about 0.02; above 1 nothing is a rotor.
+MAX_THRUST_COEFFICIENT = 1.0
+
+
 def _thrust(thrust_coefficient):
-    return _v.nonnegative(_v.finite_scalar(thrust_coefficient, "thrust_coefficient"), "thrust_coefficient")
+    return _v.bounded(thrust_coefficient, "thrust_coefficient", 0.0, MAX_THRUST_COEFFICIENT,
+                      why="real rotors stay below about 0.02")
 
 
 def hover_inflow(thrust_coefficient):
@@ -60,10 +66,13 @@ def hover_inflow(thrust_coefficient):
     0.05
     """
     ct = _v.nonnegative(_v.as_float_array(thrust_coefficient, "thrust_coefficient"), "thrust_coefficient")
+    if np.any(ct > MAX_THRUST_COEFFICIENT):
+        raise ValueError(f"thrust_coefficient must lie in [0, {MAX_THRUST_COEFFICIENT:g}] (real rotors stay below "
+                         f"about 0.02), got a largest value of {np.max(ct)!r}")
     return np.sqrt(np.asarray(ct) / 2.0)[()]
 
 
-def climb_inflow(thrust_coefficient, climb_ratio):
+def climb_inflow(thrust_coefficient, *, climb_ratio):
     r"""Inflow ratio in axial climb, :math:`\lambda = \lambda_c/2 + \sqrt{(\lambda_c/2)^2 + C_T/2}`.
 
     Parameters
@@ -71,16 +80,16 @@ def climb_inflow(thrust_coefficient, climb_ratio):
     thrust_coefficient : float
         :math:`C_T \ge 0`.
     climb_ratio : float
-        :math:`\lambda_c = V_c/\Omega R \ge 0` (momentum theory is not valid in
+        :math:`\lambda_c = V_c/\Omega R` in [0, 1] (momentum theory is not valid in
         descent, where the flow reverses through the disk).
 
     Examples
     --------
-    >>> round(float(climb_inflow(0.005, 0.0)), 12)
+    >>> round(float(climb_inflow(0.005, climb_ratio=0.0)), 12)
     0.05
     """
     ct = _thrust(thrust_coefficient)
-    lc = _v.nonnegative(_v.finite_scalar(climb_ratio, "climb_ratio"), "climb_ratio")
+    lc = _v.bounded(climb_ratio, "climb_ratio", 0.0, 1.0, why="a climb faster than the tip speed is not a rotor")
     return float(0.5 * lc + np.sqrt(0.25 * lc * lc + 0.5 * ct))
 
 
@@ -92,7 +101,7 @@ def ideal_power_coefficient(thrust_coefficient, *, induced_power_factor=1.0):
     thrust_coefficient : float
         :math:`C_T \ge 0`.
     induced_power_factor : float, optional
-        κ: 1 for the ideal disk, about 1.15 for a real rotor.
+        κ in [1, 10]: 1 for the ideal disk, about 1.15 for a real rotor.
 
     Examples
     --------
@@ -100,11 +109,12 @@ def ideal_power_coefficient(thrust_coefficient, *, induced_power_factor=1.0):
     0.00025
     """
     ct = _thrust(thrust_coefficient)
-    kappa = _v.positive(_v.finite_scalar(induced_power_factor, "induced_power_factor"), "induced_power_factor")
+    kappa = _v.bounded(induced_power_factor, "induced_power_factor", 1.0, 10.0, why="1 for an ideal disk, about 1.15 "
+                       "for a real rotor")
     return kappa * ct**1.5 / np.sqrt(2.0)
 
 
-def forward_flight_inflow(thrust_coefficient, advance_ratio, disk_angle=0.0, *, tol=1e-12, max_iter=50):
+def forward_flight_inflow(thrust_coefficient, *, advance_ratio, disk_angle=0.0, tol=1e-12, max_iter=50):
     r"""Uniform inflow in forward flight by Newton-Raphson on Glauert's equation (Eq. (1.83)).
 
     Solves
@@ -121,11 +131,11 @@ def forward_flight_inflow(thrust_coefficient, advance_ratio, disk_angle=0.0, *, 
     thrust_coefficient : float
         :math:`C_T \ge 0`.
     advance_ratio : float
-        :math:`\mu \ge 0`.
+        μ in [0, 1].
     disk_angle : float, optional
         α in rad, |α| < π/2 (positive: disk tilted forward, free stream down through it).
     tol : float, optional
-        Stop when :math:`|f(\lambda)| \le` ``tol``.
+        Stop when :math:`|f(\lambda)| \le` ``tol``; in [1e-15, 1e-3].
     max_iter : int, optional
         At most this many Newton steps; if the tolerance is not met the result
         has ``converged=False`` and a :class:`ConvergenceWarning` is issued.
@@ -140,17 +150,17 @@ def forward_flight_inflow(thrust_coefficient, advance_ratio, disk_angle=0.0, *, 
 
     Examples
     --------
-    >>> sol = forward_flight_inflow(0.005, 0.0)
+    >>> sol = forward_flight_inflow(0.005, advance_ratio=0.0)
     >>> round(sol.inflow, 12), sol.converged
     (0.05, True)
     """
     ct = _thrust(thrust_coefficient)
-    mu = _v.nonnegative(_v.finite_scalar(advance_ratio, "advance_ratio"), "advance_ratio")
-    alpha = _v.finite_scalar(disk_angle, "disk_angle")
-    if abs(alpha) >= np.pi / 2:
-        raise ValueError(f"disk_angle must satisfy |disk_angle| < π/2 rad, got {alpha!r}")
-    tol = _v.positive(_v.finite_scalar(tol, "tol"), "tol")
+    mu = _v.advance_ratio(advance_ratio)
+    alpha = _v.angle(disk_angle, "disk_angle")
+    tol = _v.bounded(tol, "tol", 1e-15, 1e-3)
     max_iter = _v.positive_int(max_iter, "max_iter")
+    if max_iter > 1000:
+        raise ValueError(f"max_iter must be at most 1000 (Newton converges here in under 10 steps), got {max_iter}")
     climb = mu * np.tan(alpha)
 
     def f(lam):
@@ -175,9 +185,11 @@ def forward_flight_inflow(thrust_coefficient, advance_ratio, disk_angle=0.0, *, 
 
 def _drees(mu, lam, chi):
     # (4/3)[(1 - 1.8 mu^2) sqrt(1 + (lam/mu)^2) - lam/mu], written as
-    # (4/3)[tan(chi/2) - 1.8 mu^2 / sin(chi)] without cancellation at small mu
+    # (4/3)[tan(chi/2) - 1.8 mu^2 / sin(chi)] without cancellation at small mu;
+    # tan(chi/2) = mu / (speed + lam) is 0 in hover, including zero thrust (speed = 0)
     speed = np.hypot(mu, lam)
-    return (4.0 / 3.0) * (mu / (speed + lam) - 1.8 * mu * speed), -2.0 * mu
+    half = mu / (speed + lam) if speed + lam > 0 else 0.0
+    return (4.0 / 3.0) * (half - 1.8 * mu * speed), -2.0 * mu
 
 
 def _drees_book(mu, lam, chi):
@@ -197,11 +209,15 @@ INFLOW_MODELS = {
 }
 
 
-def linear_inflow(thrust_coefficient, advance_ratio, disk_angle=0.0, *, model="drees"):
-    r"""Linear inflow :math:`\lambda_0(1 + k_xr\cos\psi + k_yr\sin\psi)` over the disk.
+def linear_inflow(thrust_coefficient, *, advance_ratio, disk_angle=0.0, model="drees"):
+    r"""Linear inflow :math:`\lambda(r, \psi) = \mu\tan\alpha + \lambda_i(1 + k_xr\cos\psi + k_yr\sin\psi)`.
 
-    :math:`\lambda_0` is the uniform momentum value (:func:`forward_flight_inflow`);
-    the gradients depend on the wake skew angle :math:`\chi = \tan^{-1}(\mu/\lambda_0)`:
+    The free-stream part :math:`\mu\tan\alpha` is the same everywhere on the
+    disk; the induced part :math:`\lambda_i` (its mean from Glauert's momentum
+    equation, :func:`forward_flight_inflow`) is stronger at the rear of the disk
+    than at the front, which the gradients :math:`k_x, k_y` describe (Johnson 1980,
+    Section 4.1, Eq. 4.34; Leishman 2002, Section 3.5). The gradients depend on the wake skew
+    angle :math:`\chi = \tan^{-1}(\mu/\lambda)`, with λ the total mean inflow:
 
     ==============  =================================================================  ============
     model           :math:`k_x`                                                        :math:`k_y`
@@ -219,33 +235,39 @@ def linear_inflow(thrust_coefficient, advance_ratio, disk_angle=0.0, *, model="d
     Leishman (2002), who write it as
     :math:`\tfrac43(1 - \cos\chi - 1.8\mu^2)/\sin\chi`; the two are the same
     expression. The book prints the factor :math:`(1 - 1.8\mu^2)` on both
-    terms (``drees-book``), which differs by :math:`2.4\mu\lambda_0`; both are
+    terms (``drees-book``), which differs by :math:`2.4\mu\lambda`; both are
     offered so that the difference can be seen. ψ = 0 points downstream, and
     ψ = π/2 is the advancing side.
 
     Parameters
     ----------
-    thrust_coefficient, advance_ratio, disk_angle : float
-        As for :func:`forward_flight_inflow`.
+    thrust_coefficient : float
+        :math:`C_T` in [0, 1].
+    advance_ratio : float
+        μ in [0, 1].
+    disk_angle : float, optional
+        α in rad (positive: disk tilted forward).
     model : str
         One of :data:`INFLOW_MODELS`.
 
     Returns
     -------
     LinearInflow
-        Callable as ``inflow(r, psi)``.
+        ``.uniform`` (μ tan α), ``.induced`` (λi), ``.kx``, ``.ky``, ``.mean``
+        (λ); callable as ``inflow(r, psi)``.
 
     Examples
     --------
-    >>> lin = linear_inflow(0.005, 0.0)
+    >>> lin = linear_inflow(0.005, advance_ratio=0.0)
     >>> lin.kx, lin.ky
     (0.0, 0.0)
     """
     if not isinstance(model, str) or model not in INFLOW_MODELS:
         raise ValueError(f"model must be one of {', '.join(repr(m) for m in INFLOW_MODELS)}; got {model!r}")
-    sol = forward_flight_inflow(thrust_coefficient, advance_ratio, disk_angle)
+    sol = forward_flight_inflow(thrust_coefficient, advance_ratio=advance_ratio, disk_angle=disk_angle)
     mu, lam = float(advance_ratio), sol.inflow
     chi = float(np.arctan2(mu, lam))
     kx, ky = INFLOW_MODELS[model](mu, lam, chi)
     # + 0.0 turns the -0.0 of ky = -2 mu in hover into 0.0
-    return LinearInflow(mean=lam, kx=float(kx) + 0.0, ky=float(ky) + 0.0, model=model, wake_skew=chi)
+    return LinearInflow(uniform=lam - sol.induced, induced=sol.induced, kx=float(kx) + 0.0, ky=float(ky) + 0.0,
+                        model=model, wake_skew=chi)
