@@ -340,7 +340,13 @@ def flight_condition(*, lock_number, solidity, advance_ratio, collective, twist=
     FlappingBlade(**blade_args)   # validates the blade's arguments once, by name
 
     def flap(inflow):
-        return FlappingBlade(**blade_args, inflow=inflow).harmonic_balance(n_h)
+        response = FlappingBlade(**blade_args, inflow=inflow).harmonic_balance(n_h)
+        largest = float(np.max(np.abs(response(np.linspace(0.0, 2 * np.pi, 4 * n_h + 16)))))
+        if largest >= np.pi / 2:
+            shown = ", ".join(f"{k} = {v:.4g}" for k, v in blade_args.items())
+            raise ValueError(f"with these controls ({shown}) the blade flaps to {np.degrees(largest):.0f}°, "
+                             "beyond the small-angle model")
+        return response
 
     point = consistent_inflow(solidity=solidity, collective=collective, twist=twist, cyclic_cos=cyclic_cos,
                               cyclic_sin=cyclic_sin, advance_ratio=advance_ratio, disk_angle=disk_angle,

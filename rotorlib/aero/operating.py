@@ -135,12 +135,14 @@ def consistent_inflow(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cyclic
 
     free = thrust(0.0)
     if not free > 0:
-        raise ValueError(f"these controls give no positive thrust (blade-element C_T = {free:.3g} with the "
-                         f"free-stream inflow alone, μ = {mu:g}, disk_angle = {alpha:g} rad): raise the collective "
-                         f"or change the disk angle")
+        shown = ", ".join(f"{k} = {v:.4g}" for k, v in controls.items())
+        raise ValueError(f"these controls ({shown} rad) give no positive thrust: blade-element C_T = {free:.3g} "
+                         f"with the free-stream inflow alone at advance_ratio = {mu:g}, disk_angle = {alpha:g} rad; "
+                         f"raise the collective or change the disk angle")
     high = min(free, MAX_THRUST_COEFFICIENT)
-    if thrust(high) - high > 0:   # cannot happen for mu < 1 (the thrust falls as the inflow grows); kept honest
-        raise ValueError(f"the thrust balance has no root below thrust_coefficient = {high:g}")
+    if thrust(high) - high > 0:   # the thrust falls as the inflow grows, except near advance_ratio = 1
+        raise ValueError(f"the thrust balance has no root below thrust_coefficient = {high:g} at advance_ratio = "
+                         f"{mu:g}: there the thrust does not fall as the inflow grows")
     ct, info = brentq(lambda c: thrust(c) - c, 0.0, high, xtol=1e-16, rtol=4 * np.finfo(float).eps,
                       full_output=True, disp=False)
     residual = abs(thrust(ct) - ct)

@@ -167,16 +167,13 @@ def mutations(entry):
                 cases += [("negated", -array - 1.0), ("zeros", np.zeros_like(array)), ("huge", array * 1e300),
                           ("wrong-shape", np.ones((*array.shape, 2, 3))), ("flat", array.ravel()[:1])]
         elif callable(value):
+            # (a callback's own exception propagates unchanged, so it is not a case here)
             cases += [("returns-nan", lambda *a, **k: math.nan), ("returns-text", lambda *a, **k: "x"),
-                      ("raises", _raise_zero_division), ("text", "f")]
+                      ("returns-empty", lambda *a, **k: np.array([])), ("text", "f")]
         else:   # an object argument: a beam, a forcing, an inflow, a result
             cases += [("text", "x"), ("number", 1.5), ("list", [value])]
         out.extend((name, label, bad) for label, bad in cases)
     return out
-
-
-def _raise_zero_division(*args, **kwargs):
-    return 1 / 0
 
 
 def _numeric_array(value):

@@ -3,8 +3,11 @@
 import numpy as np
 
 from rotorlib import aero
+from rotorlib.results import InflowSolution, LinearInflow, PeriodicResponse
 
 from . import Entry
+
+_FLAP = PeriodicResponse(mean=0.05, cos=np.array([0.01]), sin=np.array([-0.02]), residual=0.0)
 
 _FORCING = dict(advance_ratio=0.3, collective=0.12, twist=-0.14, cyclic_cos=0.02, cyclic_sin=-0.08, inflow=0.04)
 
@@ -15,15 +18,32 @@ ENTRIES = [
     Entry(aero.forward_flight_inflow, dict(thrust_coefficient=0.006, advance_ratio=0.3, disk_angle=0.05,
                                            tol=1e-12, max_iter=50), counts=("max_iter",)),
     Entry(aero.linear_inflow, dict(thrust_coefficient=0.006, advance_ratio=0.3, disk_angle=0.05, model="drees")),
+    Entry(LinearInflow, dict(uniform=0.0, induced=0.0, kx=0.0, ky=0.0, model="drees", wake_skew=0.0),
+          skip={k: "a record: stores computed values" for k in ("uniform", "induced", "kx", "ky", "model",
+                                                                  "wake_skew")}),
+    Entry(LinearInflow.__call__, dict(r=np.linspace(0, 1, 4), psi=np.linspace(0, 6, 4)),
+          call=lambda **kw: aero.linear_inflow(0.006, advance_ratio=0.3, disk_angle=0.05)(**kw)),
+    Entry(InflowSolution, dict(inflow=0.05, induced=0.05, iterations=1, converged=True, residual=0.0,
+                               history=np.zeros(2)),
+          skip={k: "a record: stores computed values" for k in ("inflow", "induced", "iterations", "converged",
+                                                                  "residual", "history")}),
+    Entry(aero.consistent_inflow, dict(solidity=0.1, collective=0.15, twist=-0.14, cyclic_cos=0.03,
+                                       cyclic_sin=-0.09, advance_ratio=0.3, disk_angle=-0.07, lift_slope=5.7,
+                                       model="drees", flap=None)),
+    Entry(aero.ConsistentInflow, dict(thrust_coefficient=0.006, solidity=0.1, inflow=None, iterations=1,
+                                      converged=True, residual=0.0),
+          skip={k: "a record: stores computed values" for k in ("thrust_coefficient", "solidity", "inflow",
+                                                                  "iterations", "converged", "residual")}),
     Entry(aero.section_velocities, dict(r=np.linspace(0.1, 1, 5), psi=np.linspace(0, 6, 5), advance_ratio=0.3,
                                         inflow=0.04, flap=0.05, flap_rate=0.01)),
     Entry(aero.section_loads, dict(ut=np.array([0.5, 1.0]), up=np.array([0.04, 0.05]), pitch=np.array([0.1, 0.08]),
                                    lift_slope=5.7, drag_coefficient=0.01, small_angle=False)),
     Entry(aero.rotor_coefficients, dict(solidity=0.1, collective=0.14, twist=-0.14, cyclic_cos=0.0,
                                         cyclic_sin=-0.05, advance_ratio=0.3, inflow=0.04, lift_slope=5.7,
-                                        drag_coefficient=0.01, root_cutout=0.1, small_angle=False, n_radial=20,
-                                        n_azimuth=24), counts=("n_radial", "n_azimuth")),
-    Entry(aero.RotorCoefficients, dict(thrust=0.006, power=0.0004)),
+                                        drag_coefficient=0.01, root_cutout=0.1, small_angle=False, flap=_FLAP,
+                                        n_radial=20, n_azimuth=24), counts=("n_radial", "n_azimuth")),
+    Entry(aero.RotorCoefficients, dict(thrust=0.006, power=0.0004),
+          skip={"thrust": "a record: stores computed values", "power": "a record: stores computed values"}),
     Entry(aero.thrust_coefficient_linear, dict(solidity=0.1, lift_slope=5.7, collective=0.14, twist=-0.14,
                                                cyclic_sin=-0.05, advance_ratio=0.3, inflow=0.04)),
     Entry(aero.bemt_inflow, dict(r=np.linspace(0.2, 1, 5), pitch=np.full(5, 0.1), solidity=0.1, lift_slope=5.7,
