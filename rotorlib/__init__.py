@@ -21,11 +21,12 @@ beams
 results
     Small frozen dataclasses returned by the solvers.
 plotting
-    Every matplotlib call of the package; functions take ``ax=None`` and
-    return the Axes.
+    Every matplotlib call of the package, and nothing but drawing; functions
+    take ``ax=None`` and return the Axes.
 widgets
-    ipywidgets explorers: live sliders in a kernel, pre-rendered scrubbers
-    that keep working in the static HTML book.
+    The notebook explorers (``rl.widgets.free_vibration_explorer``, ...), which
+    compute with rotorlib and draw with ``plotting``; live sliders in a kernel,
+    pre-rendered scrubbers that keep working in the static HTML book.
 """
 
 from importlib import import_module

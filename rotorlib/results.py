@@ -33,18 +33,33 @@ def fourier_series(psi, mean, cos, sin, derivative=0):
     cos, sin : array_like, shape (N,)
         :math:`a_n` and :math:`b_n` for n = 1..N.
     derivative : {0, 1, 2}
-        Order of the ψ-derivative returned.
+        Order of the ψ-derivative returned (an int).
+
+    Returns
+    -------
+    ndarray, with the shape of ``psi``
     """
-    psi = np.asarray(psi, dtype=float)
-    n = np.arange(1, np.size(cos) + 1)
+    from . import _validation as _v
+
+    psi = _v.as_float_array(psi, "psi")
+    mean = _v.finite_scalar(mean, "mean")
+    cos, sin = _v.as_float_array(cos, "cos"), _v.as_float_array(sin, "sin")
+    if cos.ndim != 1 or sin.shape != cos.shape:
+        raise ValueError(f"cos and sin must be 1-D arrays of one length N (harmonics 1..N), "
+                         f"got shapes {cos.shape} and {sin.shape}")
+    if isinstance(derivative, bool) or not isinstance(derivative, (int, np.integer)) or derivative not in (0, 1, 2):
+        raise ValueError(f"derivative must be 0, 1 or 2 (an int), got {derivative!r}")
+    n = np.arange(1, cos.size + 1)
     phase = np.multiply.outer(psi, n)
     if derivative == 0:
-        return mean + np.cos(phase) @ cos + np.sin(phase) @ sin
-    if derivative == 1:
-        return (-np.sin(phase) * n) @ cos + (np.cos(phase) * n) @ sin
-    if derivative == 2:
-        return (-np.cos(phase) * n**2) @ cos + (-np.sin(phase) * n**2) @ sin
-    raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")
+        value = mean + np.cos(phase) @ cos + np.sin(phase) @ sin
+    elif derivative == 1:
+        value = (-np.sin(phase) * n) @ cos + (np.cos(phase) * n) @ sin
+    else:
+        value = (-np.cos(phase) * n**2) @ cos + (-np.sin(phase) * n**2) @ sin
+    if not np.all(np.isfinite(value)):
+        raise ValueError("the series overflows the float range: its coefficients (mean, cos, sin) are too large")
+    return value
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,21 +88,21 @@ class FrequencyResponse:
         """ndarray, shape (m,): grid β at which D is largest, per damping ratio."""
         return self.frequency_ratio[np.argmax(self.amplification, axis=1)]
 
-    def plot(self, axes=None, *, phase=True):
+    def plot(self, ax=None, *, phase=True):
         """Draw D(β) (the book's Fig. 1.7) and, if ``phase``, φ(β) below it.
 
         Returns the Axes (a pair when ``phase`` is true).
 
         Parameters
         ----------
-        axes : Axes or pair of Axes, optional
-            Where to draw (two Axes when ``phase``); new ones when None.
+        ax : Axes or pair of Axes, optional
+            Where to draw (a pair, amplification then phase, when ``phase``); new ones when None.
         phase : bool
             Also draw the phase angle φ(β) in degrees.
         """
         from . import plotting
 
-        return plotting.frequency_response(self, axes=axes, phase=phase)
+        return plotting.frequency_response(self, ax=ax, phase=phase)
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,8 +136,23 @@ class ModalAnalysis:
         ----------
         x : array_like, shape (..., n)
             Physical coordinates, one degree of freedom per entry of the last axis.
+
+        Returns
+        -------
+        ndarray, shape (..., n)
         """
-        return np.asarray(x) @ (self.mass @ self.modes)
+        from . import _validation as _v
+
+        x = _v.as_float_array(x, "x")
+        n = self.modes.shape[0]
+        if x.ndim == 0 or x.shape[-1] != n:
+            raise ValueError(f"x must have {n} entries (one per degree of freedom) on its last axis, "
+                             f"got shape {x.shape}")
+        with np.errstate(over="ignore", invalid="ignore"):
+            q = x @ (self.mass @ self.modes)
+        if not np.all(np.isfinite(q)):
+            raise ValueError("x is too large: its modal coordinates overflow the float range")
+        return q
 
     def plot(self, ax=None, *, labels=None):
         """Bar chart of the mode shapes, one group of bars per degree of freedom.

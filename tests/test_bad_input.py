@@ -29,19 +29,23 @@ CASES = [
     (vib.forced_response, ([0, 1],), {"force_amplitude": None}, TypeError, "force_amplitude must be a real scalar"),
     (vib.forced_response, ([0, 1],), {"damping_ratio": True}, TypeError, "damping_ratio must be a real scalar"),
     (vib.forced_response, ([0, 1],), {"natural_frequency": np.inf}, ValueError, "natural_frequency must be finite"),
-    (vib.amplification_factor, ([0.5, -1.0], 0.1), {}, ValueError, "frequency_ratio must be non-negative"),
-    (vib.amplification_factor, (0.5, -0.1), {}, ValueError, "damping_ratio must be non-negative"),
-    (vib.amplification_factor, ([0.5, 1.0, 2.0], [0.1, 0.2]), {}, ValueError,
+    (vib.amplification_factor, ([0.5, -1.0],), {"damping_ratio": 0.1}, ValueError,
+     "frequency_ratio must be non-negative"),
+    (vib.amplification_factor, (0.5,), {"damping_ratio": -0.1}, ValueError, "damping_ratio must be non-negative"),
+    (vib.amplification_factor, ([0.5, 1.0, 2.0],), {"damping_ratio": [0.1, 0.2]}, ValueError,
      "frequency_ratio (3,), damping_ratio (2,)"),
-    (vib.amplification_factor, (np.nan, 0.1), {}, ValueError, "frequency_ratio must be finite"),
-    (vib.phase_angle, ("x", 0.1), {}, TypeError, "frequency_ratio must be a real number"),
-    (vib.phase_angle, (1.0, [0.1, np.inf]), {}, ValueError, "damping_ratio must be finite"),
-    (vib.phase_angle, ([1.0, 2.0], [0.1, 0.2, 0.3]), {}, ValueError, "shapes do not broadcast"),
-    (vib.peak_amplification, (-1.0,), {}, ValueError, "damping_ratio must be non-negative"),
-    (vib.damping_regime, ("low",), {}, TypeError, "damping_ratio must be a real scalar"),
-    (vib.frequency_response, ([], 0.1), {}, ValueError, "frequency_ratio must be a non-empty 1-D array"),
-    (vib.frequency_response, ([[0.1, 0.2]], 0.1), {}, ValueError, "frequency_ratio must be a non-empty 1-D array"),
-    (vib.frequency_response, ([0.1, 0.2], [[0.1]]), {}, ValueError, "damping_ratio must be a scalar or a 1-D array"),
+    (vib.amplification_factor, (np.nan,), {"damping_ratio": 0.1}, ValueError, "frequency_ratio must be finite"),
+    (vib.phase_angle, ("x",), {"damping_ratio": 0.1}, TypeError, "frequency_ratio must be a real number"),
+    (vib.phase_angle, (1.0,), {"damping_ratio": [0.1, np.inf]}, ValueError, "damping_ratio must be finite"),
+    (vib.phase_angle, ([1.0, 2.0],), {"damping_ratio": [0.1, 0.2, 0.3]}, ValueError, "shapes do not broadcast"),
+    (vib.peak_amplification, (), {"damping_ratio": -1.0}, ValueError, "damping_ratio must be non-negative"),
+    (vib.damping_regime, (), {"damping_ratio": "low"}, TypeError, "damping_ratio must be a real scalar"),
+    (vib.frequency_response, ([],), {"damping_ratio": 0.1}, ValueError,
+     "frequency_ratio must be a non-empty 1-D array"),
+    (vib.frequency_response, ([[0.1, 0.2]],), {"damping_ratio": 0.1}, ValueError,
+     "frequency_ratio must be a non-empty 1-D array"),
+    (vib.frequency_response, ([0.1, 0.2],), {"damping_ratio": [[0.1]]}, ValueError,
+     "damping_ratio must be a scalar or a 1-D array"),
 ]
 
 
@@ -64,7 +68,7 @@ def test_physics_arguments_are_keyword_only():
 
 
 def test_widgets_bad_input():
-    draw = rl.plotting.free_vibration_explorer
+    draw = rl.widgets.free_vibration_explorer
     with pytest.raises(TypeError, match="draw must be callable"):
         rl.widgets.scrubber("plot", damping_ratio=[0.1])
     with pytest.raises(ValueError, match="needs at least one parameter"):

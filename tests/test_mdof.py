@@ -15,21 +15,22 @@ from scipy.linalg import eigh
 from rotorlib import vibration as vib
 
 M3 = np.diag([2.0, 1.0, 1.5])
+I2 = np.eye(2)
 K3 = np.array([[3.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 1.0]])
 
 
 @settings(max_examples=100, deadline=None)
 @given(m1=st.floats(0.1, 10), m2=st.floats(0.1, 10), k1=st.floats(0.1, 10), k2=st.floats(0.1, 10))
 def test_two_dof_frequencies_match_eigh(m1, m2, k1, k2):
-    mass, stiffness = vib.two_dof_matrices(m1, m2, k1, k2)
+    mass, stiffness = vib.two_dof_matrices(m1=m1, m2=m2, k1=k1, k2=k2)
     ref = np.sqrt(eigh(stiffness, mass, eigvals_only=True))
-    assert vib.two_dof_frequencies(m1, m2, k1, k2) == pytest.approx(ref, rel=1e-10)
+    assert vib.two_dof_frequencies(m1=m1, m2=m2, k1=k1, k2=k2) == pytest.approx(ref, rel=1e-10)
 
 
 def test_two_dof_frequencies_stay_accurate_when_far_apart():
     # k1 >> k2 and m2 << m1: the product formula avoids cancellation in the low root
-    w = vib.two_dof_frequencies(1.0, 1e-6, 1e6, 1e-6)
-    mass, stiffness = vib.two_dof_matrices(1.0, 1e-6, 1e6, 1e-6)
+    w = vib.two_dof_frequencies(m1=1.0, m2=1e-6, k1=1e6, k2=1e-6)
+    mass, stiffness = vib.two_dof_matrices(m1=1.0, m2=1e-6, k1=1e6, k2=1e-6)
     scale = np.diag(1 / np.sqrt(np.diag(mass)))
     lam = np.sort(np.linalg.eigvalsh(scale @ stiffness @ scale))
     assert w**2 == pytest.approx(lam, rel=1e-9)
@@ -38,26 +39,27 @@ def test_two_dof_frequencies_stay_accurate_when_far_apart():
 def test_mode_ratios_eq_1_26():
     # r = C1/C2 = k2 / (k1 + k2 - m1 w^2) = (k2 - m2 w^2) / k2, Eqs. (1.26)-(1.27)
     m1, m2, k1, k2 = 2.0, 1.0, 3.0, 1.5
-    modal = vib.modal_analysis(*vib.two_dof_matrices(m1, m2, k1, k2))
+    mass, stiffness = vib.two_dof_matrices(m1=m1, m2=m2, k1=k1, k2=k2)
+    modal = vib.modal_analysis(mass=mass, stiffness=stiffness)
     for w, phi in zip(modal.frequencies, modal.modes.T, strict=True):
         assert phi[0] / phi[1] == pytest.approx(k2 / (k1 + k2 - m1 * w**2), rel=1e-12)
         assert phi[0] / phi[1] == pytest.approx((k2 - m2 * w**2) / k2, rel=1e-12)
 
 
 def test_modal_analysis_orthogonality_and_sign_rule():
-    modal = vib.modal_analysis(M3, K3)
+    modal = vib.modal_analysis(mass=M3, stiffness=K3)
     phi = modal.modes
     assert phi.T @ M3 @ phi == pytest.approx(np.eye(3), abs=1e-13)
     assert phi.T @ K3 @ phi == pytest.approx(np.diag(modal.frequencies**2), abs=1e-13)
     assert np.all(np.diff(modal.frequencies) > 0)
     for col in phi.T:
         assert col[np.argmax(np.abs(col))] > 0
-    again = vib.modal_analysis(M3.tolist(), K3.tolist())
+    again = vib.modal_analysis(mass=M3.tolist(), stiffness=K3.tolist())
     assert np.array_equal(again.modes, phi)  # deterministic
 
 
 def test_rigid_body_mode():
-    modal = vib.modal_analysis(np.eye(2), [[1.0, -1.0], [-1.0, 1.0]])
+    modal = vib.modal_analysis(mass=np.eye(2), stiffness=[[1.0, -1.0], [-1.0, 1.0]])
     assert modal.frequencies[0] == 0.0
     assert modal.frequencies[1] == pytest.approx(np.sqrt(2.0))
 
@@ -86,7 +88,7 @@ def test_modal_superposition_free_matches_coupled_integration():
 def test_modal_superposition_forced_damped_matches_coupled_integration():
     t = np.linspace(0, 20, 401)
     zeta = np.array([0.02, 0.05, 0.1])
-    modal = vib.modal_analysis(M3, K3)
+    modal = vib.modal_analysis(mass=M3, stiffness=K3)
     # the damping matrix that is diagonal in modal coordinates with ratios zeta
     minv_phi_t = M3 @ modal.modes
     c = minv_phi_t @ np.diag(2 * zeta * modal.frequencies) @ minv_phi_t.T
@@ -98,7 +100,7 @@ def test_modal_superposition_forced_damped_matches_coupled_integration():
 
 def test_harmonic_response_anti_resonance_and_static_limit():
     m1, m2, k1, k2 = 1.0, 0.5, 2.0, 1.0
-    mass, stiffness = vib.two_dof_matrices(m1, m2, k1, k2)
+    mass, stiffness = vib.two_dof_matrices(m1=m1, m2=m2, k1=k1, k2=k2)
     x = vib.harmonic_response([0.0, np.sqrt(k2 / m2)], mass=mass, stiffness=stiffness, force=[1.0, 0.0])
     assert x[0].real == pytest.approx(np.linalg.solve(stiffness, [1.0, 0.0]), rel=1e-14)
     assert abs(x[1, 0]) < 1e-14  # mass 1 stands still: mass 2 absorbs the force
@@ -107,7 +109,7 @@ def test_harmonic_response_anti_resonance_and_static_limit():
 
 def test_harmonic_response_matches_steady_state_of_modal_response():
     zeta, w = 0.1, 0.9
-    modal = vib.modal_analysis(M3, K3)
+    modal = vib.modal_analysis(mass=M3, stiffness=K3)
     mp = M3 @ modal.modes
     c = mp @ np.diag(2 * zeta * modal.frequencies) @ mp.T
     force = np.array([0.0, 1.0, 0.0])
@@ -147,26 +149,29 @@ def test_pendulum_period_and_linear_limit():
 
 
 BAD = [
-    (lambda: vib.two_dof_frequencies(-1.0, 1.0, 1.0, 1.0), ValueError, "m1 must be positive"),
-    (lambda: vib.two_dof_frequencies(1.0, 1.0, 1.0, np.nan), ValueError, "k2 must be finite"),
-    (lambda: vib.modal_analysis([[1.0, 0.1], [0.0, 1.0]], np.eye(2)), ValueError, "mass must be symmetric"),
-    (lambda: vib.modal_analysis(np.eye(2), [[1.0, 2.0], [0.0, 1.0]]), ValueError, "stiffness must be symmetric"),
-    (lambda: vib.modal_analysis([[1.0, 0.0], [0.0, -1.0]], np.eye(2)), ValueError, "mass must be positive definite"),
-    (lambda: vib.modal_analysis(np.eye(2), [[1.0, 0.0], [0.0, -1.0]]), ValueError,
+    (lambda: vib.two_dof_frequencies(m1=-1.0, m2=1.0, k1=1.0, k2=1.0), ValueError, "m1 must be positive"),
+    (lambda: vib.two_dof_frequencies(m1=1.0, m2=1.0, k1=1.0, k2=np.nan), ValueError, "k2 must be finite"),
+    (lambda: vib.modal_analysis(mass=[[1.0, 0.1], [0.0, 1.0]], stiffness=I2), ValueError, "mass must be symmetric"),
+    (lambda: vib.modal_analysis(mass=I2, stiffness=[[1.0, 2.0], [0.0, 1.0]]), ValueError,
+     "stiffness must be symmetric"),
+    (lambda: vib.modal_analysis(mass=[[1.0, 0.0], [0.0, -1.0]], stiffness=I2), ValueError,
+     "mass must be positive definite"),
+    (lambda: vib.modal_analysis(mass=I2, stiffness=[[1.0, 0.0], [0.0, -1.0]]), ValueError,
      "stiffness must be positive semi-definite"),
-    (lambda: vib.modal_analysis(np.eye(2), np.eye(3)), ValueError, "must have the same shape"),
-    (lambda: vib.modal_analysis(np.ones((2, 3)), np.eye(2)), ValueError, "mass must be a non-empty square matrix"),
-    (lambda: vib.modal_analysis("M", np.eye(2)), TypeError, "mass must be a real number"),
-    (lambda: vib.modal_response([0.0, 1.0], mass=np.eye(2), stiffness=np.eye(2), x0=[1.0]), ValueError,
+    (lambda: vib.modal_analysis(mass=I2, stiffness=np.eye(3)), ValueError, "must have the same shape"),
+    (lambda: vib.modal_analysis(mass=np.ones((2, 3)), stiffness=I2), ValueError,
+     "mass must be a non-empty square matrix"),
+    (lambda: vib.modal_analysis(mass="M", stiffness=I2), TypeError, "mass must be a real number"),
+    (lambda: vib.modal_response([0.0, 1.0], mass=I2, stiffness=I2, x0=[1.0]), ValueError,
      "x0 must have shape (2,)"),
-    (lambda: vib.modal_response([0.0, 1.0], mass=np.eye(2), stiffness=np.eye(2), modal_damping=[0.1, -0.1]),
+    (lambda: vib.modal_response([0.0, 1.0], mass=I2, stiffness=I2, modal_damping=[0.1, -0.1]),
      ValueError, "modal_damping must be non-negative"),
-    (lambda: vib.modal_response([0.0, 1.0], mass=np.eye(2), stiffness=[[1.0, -1.0], [-1.0, 1.0]]), ValueError,
+    (lambda: vib.modal_response([0.0, 1.0], mass=I2, stiffness=[[1.0, -1.0], [-1.0, 1.0]]), ValueError,
      "stiffness must be positive definite"),
-    (lambda: vib.modal_response([-1.0], mass=np.eye(2), stiffness=np.eye(2)), ValueError, "t must be non-negative"),
-    (lambda: vib.harmonic_response([1.0], mass=np.eye(2), stiffness=np.eye(2), force=[1.0, 0.0]), ValueError,
+    (lambda: vib.modal_response([-1.0], mass=I2, stiffness=I2), ValueError, "t must be non-negative"),
+    (lambda: vib.harmonic_response([1.0], mass=I2, stiffness=I2, force=[1.0, 0.0]), ValueError,
      "coincides with a natural frequency"),
-    (lambda: vib.harmonic_response([0.5], mass=np.eye(2), stiffness=np.eye(2), force=[1.0, 0.0], damping=np.eye(3)),
+    (lambda: vib.harmonic_response([0.5], mass=I2, stiffness=I2, force=[1.0, 0.0], damping=np.eye(3)),
      ValueError, "damping must have the shape"),
     (lambda: vib.pendulum_response([0.0], length=1.0, amplitude=4.0), ValueError, "amplitude must satisfy"),
     (lambda: vib.pendulum_period(length=0.0, amplitude=1.0), ValueError, "length must be positive"),

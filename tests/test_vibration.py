@@ -99,38 +99,38 @@ def test_steady_state_amplitude_and_phase():
     t = np.linspace(60.0, 62.0, 201)  # e^{-zeta wn t} < 1e-19
     x = vib.forced_response(t, natural_frequency=WN, stiffness=1.0, force_amplitude=1.0,
                             forcing_frequency=beta * WN, damping_ratio=zeta, x0=1.0, v0=1.0)
-    d, phi = vib.amplification_factor(beta, zeta), vib.phase_angle(beta, zeta)
+    d, phi = vib.amplification_factor(beta, damping_ratio=zeta), vib.phase_angle(beta, damping_ratio=zeta)
     assert np.max(np.abs(x - d * np.sin(beta * WN * t - phi))) < 1e-13
 
 
 def test_amplification_factor_closed_form_values():
     # exact values of Eq. (1.21)
-    assert vib.amplification_factor(0.0, 0.3) == 1.0
-    assert vib.amplification_factor(1.0, 0.1) == pytest.approx(5.0, rel=1e-15)
-    assert vib.amplification_factor(2.0, 0.0) == pytest.approx(1 / 3, rel=1e-15)
-    assert vib.amplification_factor(1.0, 0.0) == np.inf
+    assert vib.amplification_factor(0.0, damping_ratio=0.3) == 1.0
+    assert vib.amplification_factor(1.0, damping_ratio=0.1) == pytest.approx(5.0, rel=1e-15)
+    assert vib.amplification_factor(2.0, damping_ratio=0.0) == pytest.approx(1 / 3, rel=1e-15)
+    assert vib.amplification_factor(1.0, damping_ratio=0.0) == np.inf
 
 
 def test_phase_angle_limits():
-    assert vib.phase_angle(0.5, 0.0) == 0.0
-    assert vib.phase_angle(1.5, 0.0) == pytest.approx(np.pi)
-    assert vib.phase_angle(1.0, 0.0) == pytest.approx(np.pi / 2)
-    assert vib.phase_angle(1.0, 0.37) == pytest.approx(np.pi / 2, abs=1e-15)
+    assert vib.phase_angle(0.5, damping_ratio=0.0) == 0.0
+    assert vib.phase_angle(1.5, damping_ratio=0.0) == pytest.approx(np.pi)
+    assert vib.phase_angle(1.0, damping_ratio=0.0) == pytest.approx(np.pi / 2)
+    assert vib.phase_angle(1.0, damping_ratio=0.37) == pytest.approx(np.pi / 2, abs=1e-15)
 
 
 def test_broadcasting():
     beta = np.linspace(0, 3, 7)
     zeta = np.array([[0.1], [0.5]])
-    assert vib.amplification_factor(beta, zeta).shape == (2, 7)
-    assert vib.phase_angle(beta, zeta).shape == (2, 7)
-    assert isinstance(vib.amplification_factor(0.5, 0.1), float)
+    assert vib.amplification_factor(beta, damping_ratio=zeta).shape == (2, 7)
+    assert vib.phase_angle(beta, damping_ratio=zeta).shape == (2, 7)
+    assert isinstance(vib.amplification_factor(0.5, damping_ratio=0.1), float)
 
 
 @settings(max_examples=200, deadline=None)
 @given(beta=st.floats(0.0, 50.0), zeta=st.floats(1e-3, 5.0))
 def test_amplitude_phase_recover_the_particular_solution(beta, zeta):
     # D cos(phi) = (1 - beta^2) D^2 and D sin(phi) = 2 zeta beta D^2 (Eq. 1.20 = 1.21)
-    d, phi = vib.amplification_factor(beta, zeta), vib.phase_angle(beta, zeta)
+    d, phi = vib.amplification_factor(beta, damping_ratio=zeta), vib.phase_angle(beta, damping_ratio=zeta)
     assert 0.0 <= phi <= np.pi
     assert d * np.cos(phi) == pytest.approx((1 - beta**2) * d * d, rel=1e-9, abs=1e-12)
     assert d * np.sin(phi) == pytest.approx(2 * zeta * beta * d * d, rel=1e-9, abs=1e-12)
@@ -140,13 +140,15 @@ def test_amplitude_phase_recover_the_particular_solution(beta, zeta):
 @given(beta=st.floats(0.0, 10.0), z1=st.floats(0.0, 3.0), z2=st.floats(0.0, 3.0))
 def test_more_damping_never_amplifies_more(beta, z1, z2):
     lo, hi = sorted((z1, z2))
-    assert vib.amplification_factor(beta, hi) <= vib.amplification_factor(beta, lo) * (1 + 1e-12)
+    d_hi, d_lo = vib.amplification_factor(beta, damping_ratio=hi), vib.amplification_factor(beta, damping_ratio=lo)
+    assert d_hi <= d_lo * (1 + 1e-12)
 
 
 @pytest.mark.parametrize("zeta", [0.01, 0.1, 0.3, 0.6])
 def test_peak_matches_numerical_maximum(zeta):
-    beta_p, d_p = vib.peak_amplification(zeta)
-    res = minimize_scalar(lambda b: -vib.amplification_factor(b, zeta), bounds=(0, 1), method="bounded",
+    beta_p, d_p = vib.peak_amplification(damping_ratio=zeta)
+    res = minimize_scalar(lambda b: -vib.amplification_factor(b, damping_ratio=zeta), bounds=(0, 1),
+                          method="bounded",
                           options={"xatol": 1e-12})
     # the maximum is flat to 2nd order: location to ~sqrt(eps), height to ~eps
     assert res.x == pytest.approx(beta_p, abs=1e-6)
@@ -154,19 +156,19 @@ def test_peak_matches_numerical_maximum(zeta):
 
 
 def test_peak_limits():
-    assert vib.peak_amplification(0.0) == (1.0, np.inf)
-    assert vib.peak_amplification(0.8) == (0.0, 1.0)
+    assert vib.peak_amplification(damping_ratio=0.0) == (1.0, np.inf)
+    assert vib.peak_amplification(damping_ratio=0.8) == (0.0, 1.0)
 
 
 def test_damping_regime():
-    assert [vib.damping_regime(z) for z in (0, 0.5, 1, 2)] == [
+    assert [vib.damping_regime(damping_ratio=z) for z in (0, 0.5, 1, 2)] == [
         "undamped", "underdamped", "critically damped", "overdamped"]
 
 
 def test_frequency_response_result_and_plot():
     import matplotlib.pyplot as plt
 
-    fr = vib.frequency_response(np.linspace(0, 3, 301), [0.1, 0.2])
+    fr = vib.frequency_response(np.linspace(0, 3, 301), damping_ratio=[0.1, 0.2])
     assert fr.amplification.shape == fr.phase.shape == (2, 301)
     assert fr.peak_ratio == pytest.approx([np.sqrt(1 - 2 * 0.01), np.sqrt(1 - 2 * 0.04)], abs=0.01)
     ax_d, ax_p = fr.plot()

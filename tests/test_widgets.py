@@ -53,13 +53,13 @@ def test_every_explorer_draws_a_frame():
     from matplotlib.figure import Figure
 
     frames = [
-        (rl.plotting.free_vibration_explorer, dict(damping_ratio=0.3)),
-        (rl.plotting.forced_vibration_explorer, dict(damping_ratio=0.1, frequency_ratio=1.0)),
-        (rl.plotting.two_dof_explorer, dict(mass_ratio=0.5, stiffness_ratio=1.0)),
-        (rl.plotting.beam_mode_explorer, dict(boundary="clamped-free", mode=3)),
-        (rl.plotting.inflow_explorer, dict(advance_ratio=0.2)),
-        (rl.plotting.flap_explorer, dict(advance_ratio=0.3, lock_number=8.0)),
-        (rl.plotting.rotating_beam_explorer, dict(speed=6.0, n_elements=4)),
+        (rl.widgets.free_vibration_explorer, dict(damping_ratio=0.3)),
+        (rl.widgets.forced_vibration_explorer, dict(damping_ratio=0.1, frequency_ratio=1.0)),
+        (rl.widgets.two_dof_explorer, dict(mass_ratio=0.5, stiffness_ratio=1.0)),
+        (rl.widgets.beam_mode_explorer, dict(boundary="clamped-free", mode=3)),
+        (rl.widgets.inflow_explorer, dict(advance_ratio=0.2)),
+        (rl.widgets.flap_explorer, dict(advance_ratio=0.3, lock_number=8.0)),
+        (rl.widgets.rotating_beam_explorer, dict(speed=6.0, n_elements=4)),
     ]
     for draw, params in frames:
         fig = Figure()

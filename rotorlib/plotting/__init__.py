@@ -1,41 +1,49 @@
-"""Every matplotlib call of rotorlib.
+"""Every matplotlib call of rotorlib; these functions only draw.
 
-Functions take ``ax=None`` (or ``axes``/``fig``) and return what they drew on,
-so notebook cells stay one line and figures can be composed. matplotlib is
-imported only when a plot is asked for. The ``*_explorer(fig, **params)``
-functions draw one frame for :mod:`rotorlib.widgets`.
+Functions take ``ax=None`` (one Axes, or a pair where a plot has two panels)
+and return what they drew on, so notebook cells stay one line and figures can
+be composed. The ``*_frame(fig, ...)`` functions draw one whole frame of a
+notebook explorer from numbers computed by :mod:`rotorlib.widgets`.
+matplotlib is imported only when a plot is asked for.
 """
 
 from ._base import STYLE, style
-from .aero import FLAP_EXPLORER_CONTROLS, disk_map, flap_explorer, inflow_explorer
-from .fem import beam_mode_shapes, campbell_diagram, rotating_beam_explorer
-from .vibration import (
-    beam_mode_explorer,
-    beam_modes,
-    forced_vibration_explorer,
-    free_vibration_explorer,
-    frequency_response,
-    mode_components,
-    time_response,
-    two_dof_explorer,
+from .aero import disk_map
+from .fem import beam_mode_shapes, campbell_diagram
+from .frames import (
+    beam_mode_frame,
+    flap_frame,
+    forced_vibration_frame,
+    free_vibration_frame,
+    inflow_frame,
+    rotating_beam_frame,
+    two_dof_frame,
 )
+from .vibration import beam_modes, frequency_response, mode_components, time_response
 
 __all__ = [
-    "FLAP_EXPLORER_CONTROLS",
     "STYLE",
-    "beam_mode_explorer",
+    "beam_mode_frame",
     "beam_mode_shapes",
     "beam_modes",
     "campbell_diagram",
     "disk_map",
-    "flap_explorer",
-    "forced_vibration_explorer",
-    "free_vibration_explorer",
+    "flap_frame",
+    "forced_vibration_frame",
+    "free_vibration_frame",
     "frequency_response",
-    "inflow_explorer",
+    "inflow_frame",
     "mode_components",
-    "rotating_beam_explorer",
+    "rotating_beam_frame",
     "style",
     "time_response",
-    "two_dof_explorer",
+    "two_dof_frame",
 ]
+
+
+def __getattr__(name):  # TEMPORARY: the explorers moved to rotorlib.widgets; removed once every notebook says so
+    from .. import widgets
+
+    if name.endswith("_explorer") or name == "FLAP_EXPLORER_CONTROLS":
+        return getattr(widgets, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

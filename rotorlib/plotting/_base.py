@@ -1,5 +1,8 @@
 """Shared style and helpers of the plotting functions."""
 
+from .. import _validation as _v
+from .._validation import _describe
+
 __all__ = ["STYLE", "style"]
 
 #: rcParams for plots that read well on a projector and in the HTML book.
@@ -24,12 +27,54 @@ def style():
     mpl.rcParams.update(STYLE)
 
 
-def _axes(ax):
+def _axes(ax, *, polar=False):
+    """``ax``, or new Axes when it is None; anything but a matplotlib Axes is refused by name."""
+    from matplotlib.axes import Axes
+
     if ax is None:
         import matplotlib.pyplot as plt
 
-        _, ax = plt.subplots()
+        _, ax = plt.subplots(subplot_kw={"projection": "polar"} if polar else None)
+    if not isinstance(ax, Axes):
+        raise TypeError(f"ax must be a matplotlib Axes (or None for a new figure), got {_describe(ax)}")
+    if polar and ax.name != "polar":
+        raise ValueError(f"ax must be a polar Axes (subplot_kw={{'projection': 'polar'}}), got a {ax.name!r} Axes")
     return ax
+
+
+def _figure(fig):
+    """``fig`` if it is a matplotlib Figure (or SubFigure) to draw into; refused by name otherwise."""
+    from matplotlib.figure import FigureBase
+
+    if not isinstance(fig, FigureBase):
+        raise TypeError(f"fig must be a matplotlib Figure, got {_describe(fig)}")
+    return fig
+
+
+def _data(value, name, *, ndim=1, length=None, finite=False):
+    """Plot data as a float array of ``ndim`` dimensions (and first-axis ``length``), named in every refusal.
+
+    NaN and infinities are drawn as gaps, so they are allowed unless ``finite``.
+    """
+    array = _v.as_float_array(value, name) if finite else _v.real_array(value, name)
+    if array.ndim != ndim or array.size == 0:
+        raise ValueError(f"{name} must be a non-empty {ndim}-D array, got shape {array.shape}")
+    if length is not None and array.shape[0] != length:
+        raise ValueError(f"{name} must have {length} rows to match the other data, got shape {array.shape}")
+    return array
+
+
+def _text(value, name):
+    """A title or label: a str (or None for none)."""
+    if value is not None and not isinstance(value, str):
+        raise TypeError(f"{name} must be a string or None, got {_describe(value)}")
+    return value
+
+
+def _instance(value, cls, name):
+    if not isinstance(value, cls):
+        raise TypeError(f"{name} must be a {cls.__module__}.{cls.__name__}, got {_describe(value)}")
+    return value
 
 
 def _finish_shapes(ax, *, ylabel, title):

@@ -2,7 +2,24 @@
 
 import numpy as np
 
-__all__ = ["disk_map", "flap_explorer", "inflow_explorer"]
+from .. import _validation as _v
+from .._validation import _describe
+from ._base import _axes, _text
+
+__all__ = ["disk_map"]
+
+#: Largest grid of :func:`disk_map` in each direction (a finer one shows nothing more and costs memory).
+MAX_GRID = 2000
+
+
+def _levels(levels):
+    if isinstance(levels, (int, np.integer)) and not isinstance(levels, bool):
+        return _v.bounded_int(levels, "levels", 2, 1000)
+    values = _v.as_float_array(levels, "levels")
+    if values.ndim != 1 or values.size < 2 or np.any(np.diff(values) <= 0):
+        raise ValueError(f"levels must be a count or an increasing 1-D array of at least 2 values, "
+                         f"got {_describe(levels)}")
+    return values
 
 
 def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 145)):
@@ -15,26 +32,41 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     Parameters
     ----------
     func : callable
-        ``func(r, psi)``, vectorized.
+        ``func(r, psi)``, vectorized: called once with two 2-D grids of the same
+        shape, it must return finite real values of that shape.
+    ax : matplotlib Axes (polar), optional
+        Where to draw (default: a new figure).
     title, label : str, optional
         Axes title and colour-bar label.
     levels : int or array_like, optional
-        Contour levels.
+        Number of contour levels (2 to 1000), or the increasing levels themselves.
     points : (int, int), optional
-        Grid in r and ψ.
+        Grid in r and ψ, each 2 to :data:`MAX_GRID`.
 
     Returns
     -------
     matplotlib Axes (polar)
     """
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots(subplot_kw={"projection": "polar"})
-    r = np.linspace(0.0, 1.0, points[0])
-    psi = np.linspace(0.0, 2 * np.pi, points[1])
+    if not callable(func):
+        raise TypeError(f"func must be callable as func(r, psi), got {_describe(func)}")
+    _text(title, "title")
+    _text(label, "label")
+    levels = _levels(levels)
+    if isinstance(points, (str, bytes)) or np.shape(points) != (2,):
+        raise ValueError(f"points must be a pair (n_r, n_psi) of integers, got {_describe(points)}")
+    n_r, n_psi = (_v.bounded_int(p, "points", 2, MAX_GRID) for p in points)
+    r = np.linspace(0.0, 1.0, n_r)
+    psi = np.linspace(0.0, 2 * np.pi, n_psi)
     rr, pp = np.meshgrid(r, psi)
-    values = np.asarray(func(rr, pp), dtype=float)
+    try:
+        raw = func(rr, pp)
+    except Exception as exc:  # the caller's function: say which call failed, keep its traceback
+        raise ValueError(f"func(r, psi) failed on the disk grid (r in [0, 1], psi in [0, 2π]): "
+                         f"{type(exc).__name__}: {exc}") from exc
+    values = _v.as_float_array(raw, "func(r, psi)")
+    if values.shape != rr.shape:
+        raise ValueError(f"func(r, psi) must return an array of the grid's shape {rr.shape}, got {values.shape}")
+    ax = _axes(ax, polar=True)
     ax.set_theta_zero_location("S")
     ax.set_theta_direction(1)
     filled = ax.contourf(pp, rr, values, levels=levels, cmap="viridis")
@@ -44,68 +76,3 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     if title:
         ax.set_title(title, pad=18)
     return ax
-
-
-def inflow_explorer(fig, *, advance_ratio, model="drees", thrust_coefficient=0.006, disk_angle_deg=4.0):
-    """One frame of the inflow explorer: the linear inflow over the disk at one advance ratio.
-
-    Parameters
-    ----------
-    advance_ratio : float
-    model : str, optional
-        One of :data:`rotorlib.aero.INFLOW_MODELS`.
-    thrust_coefficient : float, optional
-    disk_angle_deg : float, optional
-        Disk angle in degrees (positive tilted forward).
-    """
-    from ..aero import linear_inflow
-
-    ax = fig.add_subplot(projection="polar")
-    lin = linear_inflow(thrust_coefficient, advance_ratio, np.radians(disk_angle_deg), model=model)
-    disk_map(lin, ax=ax, label="λ", levels=np.linspace(-0.02, 0.12, 29),
-             title=f"{model}: μ = {advance_ratio:.2f}, λ0 = {lin.mean:.4f}, kx = {lin.kx:.3f}, ky = {lin.ky:.3f}")
-    return ax
-
-
-#: Controls of the flap explorer: a lightly loaded rotor, angles in rad.
-FLAP_EXPLORER_CONTROLS = {"collective": np.radians(12.0), "twist": np.radians(-8.0), "cyclic_sin": 0.0,
-                          "cyclic_cos": 0.0, "thrust_coefficient": 0.006, "disk_angle": np.radians(3.0)}
-
-
-def flap_explorer(fig, *, advance_ratio, lock_number, n_harmonics=8):
-    """One frame of the flap explorer: β(ψ) over one revolution, and its first harmonics.
-
-    Fixed controls (:data:`FLAP_EXPLORER_CONTROLS`), no cyclic pitch, Drees inflow:
-    the flapping the blade does when nothing trims it out.
-
-    Parameters
-    ----------
-    advance_ratio, lock_number : float
-        μ and γ.
-    n_harmonics : int, optional
-        Harmonics of the harmonic balance.
-    """
-    from ..aero import linear_inflow
-    from ..flap import FlappingBlade
-
-    c = FLAP_EXPLORER_CONTROLS
-    lam = linear_inflow(c["thrust_coefficient"], advance_ratio, c["disk_angle"])
-    blade = FlappingBlade(lock_number=lock_number, advance_ratio=advance_ratio, collective=c["collective"],
-                          twist=c["twist"], cyclic_cos=c["cyclic_cos"], cyclic_sin=c["cyclic_sin"], inflow=lam)
-    sol = blade.harmonic_balance(n_harmonics)
-    ax_t, ax_h = fig.subplots(1, 2, gridspec_kw={"width_ratios": [2, 1]})
-    psi = np.linspace(0, 2 * np.pi, 361)
-    ax_t.plot(np.degrees(psi), np.degrees(sol(psi)))
-    ax_t.set_xticks([0, 90, 180, 270, 360])
-    ax_t.set_ylim(-12, 12)
-    ax_t.set_xlabel("azimuth ψ [deg]")
-    ax_t.set_ylabel("flap angle β [deg]")
-    ax_t.set_title(f"μ = {advance_ratio:.2f}, γ = {lock_number:g}", fontsize="medium")
-    names = ["β0", "β1c", "β1s", "β2c", "β2s"]
-    values = np.degrees([sol.mean, sol.cos[0], sol.sin[0], sol.cos[1], sol.sin[1]])
-    ax_h.bar(names, values, color=["C0", "C1", "C2", "C3", "C4"])
-    ax_h.set_ylim(-12, 12)
-    ax_h.axhline(0, color="0.3", lw=0.8)
-    ax_h.set_ylabel("deg")
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9, wspace=0.3)
-    return ax_t, ax_h

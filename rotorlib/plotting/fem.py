@@ -4,11 +4,23 @@ import numpy as np
 
 from ._base import _axes, _finish_shapes
 
-__all__ = ["beam_mode_shapes", "campbell_diagram", "rotating_beam_explorer"]
+__all__ = ["beam_mode_shapes", "campbell_diagram"]
 
 
 def beam_mode_shapes(modes, *, ax=None):
-    """Plot the mode shapes of ``modes``, a :class:`~rotorlib.results.BeamModes`, against x/L."""
+    """Plot the mode shapes of ``modes``, a :class:`~rotorlib.results.BeamModes`, against x/L.
+
+    Parameters
+    ----------
+    modes : BeamModes
+        Frequencies and shapes from :meth:`rotorlib.fem.RotatingBeam.modes`.
+    ax : matplotlib Axes, optional
+        The Axes to draw on; a new figure's Axes when None.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
     ax = _axes(ax)
     for j in range(modes.shapes.shape[1]):
         label = f"mode {j + 1}: ω̄ = {modes.frequencies[j]:.4f}"
@@ -24,6 +36,9 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     Parameters
     ----------
     diagram : CampbellDiagram
+        Tracked frequencies from :func:`rotorlib.fem.campbell`.
+    ax : matplotlib Axes, optional
+        The Axes to draw on; a new figure's Axes when None.
     harmonics : iterable of int, optional
         The n of the nP lines drawn.
     """
@@ -48,39 +63,3 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     ax.legend(fontsize="small", loc="upper left")
     return ax
 
-
-def rotating_beam_explorer(fig, *, speed, root="clamped", n_elements=None, n_modes=4):
-    """One frame of the rotating-beam explorer: the first mode shapes at one speed.
-
-    With ``n_elements`` the beam is modelled with that many cubic elements (the
-    book's), and each legend entry also gives the relative frequency error
-    against the default high-order model.
-
-    Parameters
-    ----------
-    speed : float
-        λ.
-    root : {"clamped", "hinged"}
-    n_elements : int, optional
-        Cubic elements (default: the accurate default model).
-    n_modes : int, optional
-    """
-    from ..fem import RotatingBeam
-
-    ax = fig.add_subplot()
-    reference = RotatingBeam.uniform(root=root).modes(speed, n_modes)
-    if n_elements is None:
-        modes, title = reference, f"{root} root, λ = {speed:g} (default elements)"
-    else:
-        modes = RotatingBeam.uniform(root=root, n_elements=n_elements, order=3).modes(speed, n_modes)
-        title = f"{root} root, λ = {speed:g}, {n_elements} cubic elements"
-    beam_mode_shapes(modes, ax=ax)
-    if n_elements is not None:
-        errors = np.abs(modes.frequencies / np.where(reference.frequencies > 0, reference.frequencies, 1.0) - 1)
-        for line, err in zip(ax.get_lines()[:n_modes], errors, strict=True):
-            line.set_label(f"{line.get_label()}, error {err:.1e}")
-    ax.set_ylim(-1.1, 1.1)
-    ax.set_title(title, fontsize="medium")
-    ax.legend(fontsize="x-small", loc="lower left")
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9)
-    return ax

@@ -28,7 +28,7 @@ def _two_dof_parameters(*values):
     return [_v.positive(_v.finite_scalar(v, n), n) for v, n in zip(values, ("m1", "m2", "k1", "k2"), strict=True)]
 
 
-def two_dof_matrices(m1, m2, k1, k2):
+def two_dof_matrices(*, m1, m2, k1, k2):
     """Mass and stiffness matrices of the book's Fig. 1.8 system (Eq. (1.23)).
 
     Mass m1 is tied to the ground by k1 and to mass m2 by k2:
@@ -43,7 +43,7 @@ def two_dof_matrices(m1, m2, k1, k2):
 
     Examples
     --------
-    >>> M, K = two_dof_matrices(1.0, 2.0, 3.0, 4.0)
+    >>> M, K = two_dof_matrices(m1=1.0, m2=2.0, k1=3.0, k2=4.0)
     >>> K.tolist()
     [[7.0, -4.0], [-4.0, 4.0]]
     """
@@ -51,7 +51,7 @@ def two_dof_matrices(m1, m2, k1, k2):
     return np.diag([m1, m2]), np.array([[k1 + k2, -k2], [-k2, k2]])
 
 
-def two_dof_frequencies(m1, m2, k1, k2):
+def two_dof_frequencies(*, m1, m2, k1, k2):
     r"""The two natural frequencies (rad/s, ascending) of the Fig. 1.8 system, Eq. (1.25).
 
     .. math::
@@ -70,7 +70,7 @@ def two_dof_frequencies(m1, m2, k1, k2):
 
     Examples
     --------
-    >>> [round(float(w), 6) for w in two_dof_frequencies(1.0, 1.0, 1.0, 1.0)]
+    >>> [round(float(w), 6) for w in two_dof_frequencies(m1=1.0, m2=1.0, k1=1.0, k2=1.0)]
     [0.618034, 1.618034]
     """
     m1, m2, k1, k2 = _two_dof_parameters(m1, m2, k1, k2)
@@ -89,7 +89,7 @@ def _mass_stiffness(mass, stiffness):
     return m, k
 
 
-def modal_analysis(mass, stiffness):
+def modal_analysis(*, mass, stiffness):
     r"""Natural frequencies and mass-normalized modes of :math:`K\phi = \omega^2 M\phi`.
 
     Parameters
@@ -114,7 +114,7 @@ def modal_analysis(mass, stiffness):
 
     Examples
     --------
-    >>> res = modal_analysis([[1.0, 0.0], [0.0, 1.0]], [[2.0, -1.0], [-1.0, 2.0]])
+    >>> res = modal_analysis(mass=[[1.0, 0.0], [0.0, 1.0]], stiffness=[[2.0, -1.0], [-1.0, 2.0]])
     >>> [round(float(w**2), 12) for w in res.frequencies]
     [1.0, 3.0]
     """
@@ -177,7 +177,7 @@ def modal_response(t, *, mass, stiffness, x0=None, v0=None, force=None, forcing_
     >>> x.tolist()
     [[0.5]]
     """
-    modal = modal_analysis(mass, stiffness)
+    modal = modal_analysis(mass=mass, stiffness=stiffness)
     n = modal.frequencies.size
     if np.any(modal.frequencies == 0):
         raise ValueError("stiffness must be positive definite for modal_response (rigid-body modes found)")

@@ -56,7 +56,7 @@ def _oscillator(t, natural_frequency, damping_ratio, x0, v0):
     )
 
 
-def damping_regime(damping_ratio):
+def damping_regime(*, damping_ratio):
     """Name the regime of a damping ratio: ``"undamped"``, ``"underdamped"``,
     ``"critically damped"`` or ``"overdamped"``.
 
@@ -67,7 +67,7 @@ def damping_regime(damping_ratio):
 
     Examples
     --------
-    >>> damping_regime(0.2)
+    >>> damping_regime(damping_ratio=0.2)
     'underdamped'
     """
     zeta = _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio")
@@ -232,7 +232,7 @@ def _scalar_if_0d(array):
     return array[()] if array.ndim == 0 else array
 
 
-def amplification_factor(frequency_ratio, damping_ratio):
+def amplification_factor(frequency_ratio, *, damping_ratio):
     r"""Dynamic amplification factor :math:`D(\beta, \zeta)` (Eq. (1.21)).
 
     .. math:: D = \frac{1}{\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}}
@@ -259,7 +259,7 @@ def amplification_factor(frequency_ratio, damping_ratio):
 
     Examples
     --------
-    >>> float(amplification_factor(1.0, 0.1))
+    >>> float(amplification_factor(1.0, damping_ratio=0.1))
     5.0
     """
     beta, zeta = _ratios(frequency_ratio, damping_ratio)
@@ -270,7 +270,7 @@ def amplification_factor(frequency_ratio, damping_ratio):
         return _scalar_if_0d(np.divide(1.0, den, out=den))
 
 
-def phase_angle(frequency_ratio, damping_ratio):
+def phase_angle(frequency_ratio, *, damping_ratio):
     r"""Phase lag :math:`\phi(\beta, \zeta)` of the steady response, radians in [0, π].
 
     .. math:: \phi = \operatorname{atan2}\!\left(2\zeta\beta,\; 1-\beta^2\right)
@@ -293,7 +293,7 @@ def phase_angle(frequency_ratio, damping_ratio):
 
     Examples
     --------
-    >>> round(float(phase_angle(1.0, 0.3)), 12) == round(float(np.pi / 2), 12)
+    >>> round(float(phase_angle(1.0, damping_ratio=0.3)), 12) == round(float(np.pi / 2), 12)
     True
     """
     beta, zeta = _ratios(frequency_ratio, damping_ratio)
@@ -302,7 +302,7 @@ def phase_angle(frequency_ratio, damping_ratio):
     return _scalar_if_0d(phi)
 
 
-def peak_amplification(damping_ratio):
+def peak_amplification(*, damping_ratio):
     r"""Location and height of the resonance peak of :math:`D(\beta)`.
 
     For :math:`0 < \zeta < 1/\sqrt 2` the maximum is at
@@ -323,7 +323,7 @@ def peak_amplification(damping_ratio):
 
     Examples
     --------
-    >>> peak_amplification(0.5)
+    >>> peak_amplification(damping_ratio=0.5)
     (0.7071067811865476, 1.1547005383792517)
     """
     zeta = _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio")
@@ -334,7 +334,7 @@ def peak_amplification(damping_ratio):
     return float(np.sqrt(1.0 - 2.0 * zeta * zeta)), float(1.0 / (2.0 * zeta * np.sqrt(1.0 - zeta * zeta)))
 
 
-def frequency_response(frequency_ratio, damping_ratio):
+def frequency_response(frequency_ratio, *, damping_ratio):
     """Amplification factor and phase on a grid of frequency and damping ratios.
 
     Parameters
@@ -352,7 +352,7 @@ def frequency_response(frequency_ratio, damping_ratio):
 
     Examples
     --------
-    >>> fr = frequency_response([0.0, 1.0], [0.1, 0.5])
+    >>> fr = frequency_response([0.0, 1.0], damping_ratio=[0.1, 0.5])
     >>> fr.amplification.shape
     (2, 2)
     """
@@ -367,6 +367,6 @@ def frequency_response(frequency_ratio, damping_ratio):
     return FrequencyResponse(
         frequency_ratio=beta,
         damping_ratio=zeta,
-        amplification=np.asarray(amplification_factor(grid_b, grid_z)),
-        phase=np.asarray(phase_angle(grid_b, grid_z)),
+        amplification=np.asarray(amplification_factor(grid_b, damping_ratio=grid_z)),
+        phase=np.asarray(phase_angle(grid_b, damping_ratio=grid_z)),
     )

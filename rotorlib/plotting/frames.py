@@ -1,0 +1,339 @@
+"""Whole-figure frames of the notebook explorers: they draw what :mod:`rotorlib.widgets` computed.
+
+Each ``*_frame(fig, ...)`` takes a matplotlib Figure and data already
+computed (arrays, result objects), draws one frame into the figure and returns
+its Axes. Nothing here solves anything; the explorers of
+:mod:`rotorlib.widgets` compute with rotorlib and call these.
+"""
+
+import numpy as np
+
+from .. import _validation as _v
+from .._validation import _describe
+from ._base import _data, _figure, _instance, _text
+from .aero import disk_map
+from .fem import beam_mode_shapes
+from .vibration import mode_components
+
+__all__ = [
+    "beam_mode_frame",
+    "flap_frame",
+    "forced_vibration_frame",
+    "free_vibration_frame",
+    "inflow_frame",
+    "rotating_beam_frame",
+    "two_dof_frame",
+]
+
+
+def _pair(value, name):
+    pair = _v.as_float_array(value, name)
+    if pair.shape != (2,) or not pair[0] < pair[1]:
+        raise ValueError(f"{name} must be a pair (low, high) with low < high, got {value!r}")
+    return pair
+
+
+def free_vibration_frame(fig, t, x, *, envelope=None, ylim=None, title=None):
+    """x(t) of a free vibration, with its decay envelope ±A e^{-ζω_n t} when given.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one Axes is added).
+    t : array_like, shape (n,)
+        Times in s.
+    x : array_like, shape (n,)
+        The displacement.
+    envelope : array_like, shape (n,), optional
+        The positive envelope; it is drawn as ±envelope.
+    ylim : (float, float), optional
+        Limits of the displacement axis (default: from the data).
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    fig = _figure(fig)
+    t = _data(t, "t")
+    x = _data(x, "x", length=t.size)
+    env = None if envelope is None else _data(envelope, "envelope", length=t.size)
+    ylim = None if ylim is None else _pair(ylim, "ylim")
+    _text(title, "title")
+    ax = fig.add_subplot()
+    ax.plot(t, x, label="x(t)")
+    if env is not None:
+        ax.plot(t, env, "--", color="0.5", lw=1, label="envelope $\\pm Ae^{-\\zeta\\omega_n t}$")
+        ax.plot(t, -env, "--", color="0.5", lw=1)
+    ax.axhline(0.0, color="0.4", lw=0.8)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("x")
+    if title:
+        ax.set_title(title)
+    ax.legend(loc="upper right", fontsize="small")
+    fig.subplots_adjust(left=0.1, right=0.97, bottom=0.16, top=0.9)
+    return ax
+
+
+def forced_vibration_frame(fig, beta, amplification, t, x, *, frequency_ratio, damping_ratio, steady_amplitude,
+                           phase):
+    """D(β) with the operating point marked (left) and the response from rest against ±D (right).
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    beta : array_like, shape (n,)
+        Frequency ratios of the D(β) curve.
+    amplification : array_like, shape (n,)
+        D at ``beta`` (infinities, at undamped resonance, are drawn as gaps).
+    t : array_like, shape (m,)
+        Times, in natural periods.
+    x : array_like, shape (m,)
+        Response over the static deflection.
+    frequency_ratio, damping_ratio : float
+        β and ζ of the operating point (marked, and named in the titles).
+    steady_amplitude : float
+        D at the operating point (may be infinite).
+    phase : float
+        Phase lag φ at the operating point, rad.
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    fig = _figure(fig)
+    beta = _data(beta, "beta")
+    d_curve = _data(amplification, "amplification", length=beta.size)
+    t = _data(t, "t")
+    x = _data(x, "x", length=t.size, finite=True)
+    b_here, z_here, phi = _v.finite_scalars(frequency_ratio=frequency_ratio, damping_ratio=damping_ratio, phase=phase)
+    if isinstance(steady_amplitude, bool) or np.ndim(steady_amplitude) != 0:
+        raise TypeError(f"steady_amplitude must be a real scalar, got {steady_amplitude!r}")
+    d_here = float(_v.real_array(steady_amplitude, "steady_amplitude"))
+    if np.isnan(d_here) or d_here < 0:
+        raise ValueError(f"steady_amplitude must be non-negative (inf at undamped resonance), got {d_here!r}")
+    ax_d, ax_t = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.4]})
+    ax_d.plot(beta, d_curve)
+    ax_d.plot([b_here], [min(d_here, 9.5)], "o", color="C3")
+    ax_d.set_ylim(0.0, 10.0)
+    ax_d.set_xlabel("β = ω/ω$_n$")
+    ax_d.set_ylabel("D")
+    ax_d.set_title(f"D = {d_here:.3g},  φ = {np.degrees(phi):.0f}°", fontsize="medium")
+    ax_t.plot(t, x, label="x(t) from rest")
+    if np.isfinite(d_here):
+        ax_t.axhline(d_here, ls="--", color="C3", lw=1, label="steady amplitude ±D")
+        ax_t.axhline(-d_here, ls="--", color="C3", lw=1)
+    lim = max(1.2 * float(np.max(np.abs(x))), 1.5)
+    if np.isfinite(2.5 * lim):
+        ax_t.set_ylim(-lim, 1.45 * lim)  # headroom for the legend
+    ax_t.set_xlabel("time t [periods of ω$_n$]")
+    ax_t.set_ylabel("x / x$_s$")
+    ax_t.set_title(f"ζ = {z_here:.2f}, β = {b_here:.2f}", fontsize="medium")
+    ax_t.legend(loc="upper left", ncol=2, fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.22)  # cheaper than tight_layout
+    return ax_d, ax_t
+
+
+def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, title=None):
+    """Mode shapes (left) and steady amplitude of each mass against frequency (right, log scale).
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    modal : rotorlib.results.ModalAnalysis
+        The two modes; their natural frequencies are marked on the right.
+    frequencies : array_like, shape (n,)
+        Forcing frequencies.
+    amplitudes : array_like, shape (n, 2)
+        |X1| and |X2| at ``frequencies``.
+    anti_resonance : float, optional
+        A frequency to mark (where the forced mass stands still).
+    title : str, optional
+        Title of the right Axes.
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    from ..results import ModalAnalysis
+
+    fig = _figure(fig)
+    _instance(modal, ModalAnalysis, "modal")
+    w = _data(frequencies, "frequencies")
+    amp = _data(amplitudes, "amplitudes", ndim=2, length=w.size)
+    if amp.shape[1] != 2:
+        raise ValueError(f"amplitudes must have shape ({w.size}, 2), one column per mass, got {amp.shape}")
+    w_anti = None if anti_resonance is None else _v.finite_scalar(anti_resonance, "anti_resonance")
+    _text(title, "title")
+    ax_m, ax_f = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 2]})
+    mode_components(modal, ax=ax_m, labels=["m1", "m2"])
+    ax_m.legend(fontsize="x-small")
+    ax_f.semilogy(w, amp[:, 0], label="|X1|, mass 1 (forced)")
+    ax_f.semilogy(w, amp[:, 1], label="|X2|, mass 2")
+    for wn in modal.frequencies:
+        ax_f.axvline(wn, color="0.5", ls=":", lw=1)
+    if w_anti is not None:
+        ax_f.axvline(w_anti, color="C0", ls="--", lw=1, label=f"anti-resonance √(k2/m2) = {w_anti:.3g}")
+    ax_f.set_ylim(1e-3, 1e3)
+    ax_f.set_xlabel("ω / √(k1/m1)")
+    ax_f.set_ylabel("amplitude / (P1/k1)")
+    if title:
+        ax_f.set_title(title, fontsize="medium")
+    ax_f.legend(loc="upper right", fontsize="x-small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.25)
+    return ax_m, ax_f
+
+
+def beam_mode_frame(fig, x, shape, curvature, *, nodes=(), title=None):
+    """One beam mode: its shape, its scaled curvature (the bending moment) and its interior nodes.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one Axes is added).
+    x : array_like, shape (n,)
+        Positions over the length, x/L.
+    shape : array_like, shape (n,)
+        φ(x).
+    curvature : array_like, shape (n,)
+        φ''(x)/β², drawn dashed.
+    nodes : array_like, optional
+        x/L of the interior nodes, marked on the axis.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    fig = _figure(fig)
+    x = _data(x, "x")
+    phi = _data(shape, "shape", length=x.size)
+    kappa = _data(curvature, "curvature", length=x.size)
+    nodes = _v.real_array(nodes, "nodes")
+    if nodes.ndim != 1:
+        raise ValueError(f"nodes must be a 1-D array of positions, got shape {nodes.shape}")
+    _text(title, "title")
+    ax = fig.add_subplot()
+    ax.plot(x, phi, label="φ(x)")
+    ax.plot(x, kappa, "--", lw=1.2, label="φ''(x) / β²  (bending moment)")
+    ax.plot(nodes, np.zeros(nodes.size), "o", color="C3", label=f"{nodes.size} interior nodes")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.set_ylim(-2.6, 3.2)
+    ax.set_xlabel("x / L")
+    if title:
+        ax.set_title(title, fontsize="medium")
+    ax.legend(loc="upper left", ncol=3, fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9)
+    return ax
+
+
+def rotating_beam_frame(fig, modes, *, errors=None, title=None):
+    """The mode shapes of a rotating beam at one speed, each labelled with its frequency (and error).
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one Axes is added).
+    modes : rotorlib.results.BeamModes
+        What to draw.
+    errors : array_like, shape (n_modes,), optional
+        A relative frequency error per mode, added to the legend.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    from ..results import BeamModes
+
+    fig = _figure(fig)
+    _instance(modes, BeamModes, "modes")
+    n_modes = modes.shapes.shape[1]
+    errors = None if errors is None else _data(errors, "errors", length=n_modes)
+    _text(title, "title")
+    ax = fig.add_subplot()
+    beam_mode_shapes(modes, ax=ax)
+    if errors is not None:
+        for line, err in zip(ax.get_lines()[:n_modes], errors, strict=True):
+            line.set_label(f"{line.get_label()}, error {err:.1e}")
+    ax.set_ylim(-1.1, 1.1)
+    if title:
+        ax.set_title(title, fontsize="medium")
+    ax.legend(fontsize="x-small", loc="lower left")
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9)
+    return ax
+
+
+def inflow_frame(fig, inflow, *, title=None):
+    """λ(r, ψ) of a linear inflow over the disk, on the fixed colour scale of the inflow explorer.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one polar Axes is added).
+    inflow : rotorlib.results.LinearInflow
+        What to draw.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes (polar)
+    """
+    from ..results import LinearInflow
+
+    fig = _figure(fig)
+    _instance(inflow, LinearInflow, "inflow")
+    _text(title, "title")
+    ax = fig.add_subplot(projection="polar")
+    return disk_map(inflow, ax=ax, label="λ", levels=np.linspace(-0.02, 0.12, 29), title=title)
+
+
+def flap_frame(fig, psi, flap, harmonics, *, title=None):
+    """β(ψ) over one revolution (left) and bars of its first harmonics (right), in degrees.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    psi : array_like, shape (n,)
+        Azimuth, rad.
+    flap : array_like, shape (n,)
+        β(ψ), rad.
+    harmonics : dict of str -> float
+        Bar label -> coefficient in rad (e.g. ``{"β0": ..., "β1c": ...}``).
+    title : str, optional
+        Title of the left Axes.
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    fig = _figure(fig)
+    psi = _data(psi, "psi", finite=True)
+    flap = _data(flap, "flap", length=psi.size)
+    if not isinstance(harmonics, dict) or not harmonics or not all(isinstance(k, str) for k in harmonics):
+        raise TypeError(f"harmonics must be a non-empty dict of label -> coefficient, got {_describe(harmonics)}")
+    values = np.degrees([_v.finite_scalar(v, f"harmonics[{k!r}]") for k, v in harmonics.items()])
+    _text(title, "title")
+    ax_t, ax_h = fig.subplots(1, 2, gridspec_kw={"width_ratios": [2, 1]})
+    ax_t.plot(np.degrees(psi), np.degrees(flap))
+    ax_t.set_xticks([0, 90, 180, 270, 360])
+    ax_t.set_ylim(-12, 12)
+    ax_t.set_xlabel("azimuth ψ [deg]")
+    ax_t.set_ylabel("flap angle β [deg]")
+    if title:
+        ax_t.set_title(title, fontsize="medium")
+    ax_h.bar(list(harmonics), values, color=[f"C{i % 10}" for i in range(values.size)])
+    ax_h.set_ylim(-12, 12)
+    ax_h.axhline(0, color="0.3", lw=0.8)
+    ax_h.set_ylabel("deg")
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9, wspace=0.3)
+    return ax_t, ax_h

@@ -1,0 +1,38 @@
+"""Explorers for the notebooks: live sliders and pre-rendered scrubbers.
+
+Two views of the same drawing function ``draw(fig, **params)``:
+
+* :func:`live` recomputes on every slider move; it needs a running kernel.
+* :func:`scrubber` renders the figure once for each combination of a few
+  parameter values and links sliders to the pictures in the browser (widget
+  ``jslink``), so it keeps working in the static HTML book with no kernel and
+  no network.
+
+The ``*_explorer(fig, **params)`` functions are such drawing functions, one
+per page: each computes with rotorlib and hands the numbers to a frame of
+:mod:`rotorlib.plotting`, which only draws. For example
+``rl.widgets.scrubber(rl.widgets.free_vibration_explorer, damping_ratio=[0.0, 0.1, 1.0])``.
+
+ipywidgets is imported by this package only, and only when a widget is built;
+matplotlib only when a figure is drawn.
+"""
+
+from .aero import FLAP_EXPLORER_CONTROLS, flap_explorer, inflow_explorer
+from .core import MAX_FRAMES, MAX_OPTIONS, live, scrubber
+from .fem import rotating_beam_explorer
+from .vibration import beam_mode_explorer, forced_vibration_explorer, free_vibration_explorer, two_dof_explorer
+
+__all__ = [
+    "FLAP_EXPLORER_CONTROLS",
+    "MAX_FRAMES",
+    "MAX_OPTIONS",
+    "beam_mode_explorer",
+    "flap_explorer",
+    "forced_vibration_explorer",
+    "free_vibration_explorer",
+    "inflow_explorer",
+    "live",
+    "rotating_beam_explorer",
+    "scrubber",
+    "two_dof_explorer",
+]
