@@ -36,20 +36,22 @@ def inflow_explorer(fig, *, advance_ratio, model="drees", thrust_coefficient=0.0
         if "disk_angle" in str(exc):
             raise ValueError(f"disk_angle_deg (in degrees) is out of range: {exc}") from exc
         raise
-    return plotting.inflow_frame(fig, lin, title=f"{model}: μ = {advance_ratio:.2f}, λ0 = {lin.mean:.4f}, "
+    return plotting.inflow_frame(fig, lin, title=f"{model}: μ = {advance_ratio:.2f}, λ = {lin.mean:.4f}, "
                                                  f"kx = {lin.kx:.3f}, ky = {lin.ky:.3f}")
 
 
-#: Controls of the flap explorer: a lightly loaded rotor, angles in rad.
+#: Controls of the flap explorer, angles in rad; the thrust and the inflow are solved together
+#: (:func:`rotorlib.flap.flight_condition`) on a rotor of this solidity.
 FLAP_EXPLORER_CONTROLS = {"collective": np.radians(12.0), "twist": np.radians(-8.0), "cyclic_sin": 0.0,
-                          "cyclic_cos": 0.0, "thrust_coefficient": 0.006, "disk_angle": np.radians(3.0)}
+                          "cyclic_cos": 0.0, "disk_angle": np.radians(3.0), "solidity": 0.1}
 
 
 def flap_explorer(fig, *, advance_ratio, lock_number, n_harmonics=8):
     """One frame of the flap explorer: β(ψ) over one revolution, and its first harmonics.
 
-    Fixed controls (:data:`FLAP_EXPLORER_CONTROLS`), no cyclic pitch, Drees inflow:
-    the flapping the blade does when nothing trims it out.
+    Fixed controls (:data:`FLAP_EXPLORER_CONTROLS`), no cyclic pitch, Drees inflow
+    induced by the blade's own thrust: the flapping the blade does when nothing
+    trims it out.
 
     Parameters
     ----------
@@ -66,18 +68,16 @@ def flap_explorer(fig, *, advance_ratio, lock_number, n_harmonics=8):
     """
     from .. import _validation as _v
     from .. import plotting
-    from ..aero import linear_inflow
-    from ..flap import FlappingBlade
+    from ..flap import flight_condition
 
     n_harmonics = _v.positive_int(n_harmonics, "n_harmonics")
     if n_harmonics < 2:
         raise ValueError(f"n_harmonics must be at least 2 (the explorer shows the second harmonic), got {n_harmonics}")
-    c = FLAP_EXPLORER_CONTROLS
-    lam = linear_inflow(c["thrust_coefficient"], advance_ratio=advance_ratio, disk_angle=c["disk_angle"])
-    blade = FlappingBlade(lock_number=lock_number, advance_ratio=advance_ratio, collective=c["collective"],
-                          twist=c["twist"], cyclic_cos=c["cyclic_cos"], cyclic_sin=c["cyclic_sin"], inflow=lam)
-    sol = blade.harmonic_balance(n_harmonics)
+    flight = flight_condition(lock_number=lock_number, advance_ratio=advance_ratio, n_harmonics=n_harmonics,
+                              **FLAP_EXPLORER_CONTROLS)
+    sol = flight.response
     psi = np.linspace(0, 2 * np.pi, 361)
     harmonics = {"β0": sol.mean, "β1c": sol.cos[0], "β1s": sol.sin[0], "β2c": sol.cos[1], "β2s": sol.sin[1]}
     return plotting.flap_frame(fig, psi, sol(psi), harmonics,
-                               title=f"μ = {advance_ratio:.2f}, γ = {lock_number:g}")
+                               title=f"μ = {advance_ratio:.2f}, γ = {lock_number:g}, "
+                                     f"C_T/σ = {flight.thrust_per_solidity:.3f}")
