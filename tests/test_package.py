@@ -4,6 +4,7 @@ import importlib
 import json
 import os
 import pkgutil
+import re
 import shutil
 import subprocess
 import sys
@@ -73,7 +74,9 @@ def _build_wheel(tmp_path):
     build = subprocess.run([sys.executable, "-m", "pip", "wheel", "-v", "--no-deps", "--no-build-isolation",
                             "--no-index", "-w", str(dist), str(src)], capture_output=True, text=True, cwd=tmp_path)
     assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
-    assert "deprecated" not in build.stdout + build.stderr, "the build warns about deprecated configuration"
+    # setuptools' own warnings ("BuildBackendWarning: `project.license` as a TOML table is deprecated"), not pip's
+    warned = re.findall(r"\w*Warning: .*deprecated.*", build.stdout + build.stderr)
+    assert not warned, f"the build warns about deprecated configuration: {warned}"
     (wheel,) = dist.glob("rotorlib-*.whl")
     return wheel
 
