@@ -32,7 +32,11 @@ from scipy.optimize import brentq
 
 from . import _validation as _v
 
-__all__ = ["BOUNDARIES", "asymptotic_roots", "characteristic_roots", "mode_shape", "natural_frequencies"]
+__all__ = ["BOUNDARIES", "MAX_MODES", "asymptotic_roots", "characteristic_roots", "mode_shape", "natural_frequencies"]
+
+#: Highest mode number (and largest ``n_modes``) accepted: beyond it βL ~ 3e4 and the shapes are not resolved
+#: by any plot or quadrature a reader would use, while 10⁶ roots would take minutes.
+MAX_MODES = 10_000
 
 #: Valid boundary names: end at x = 0, then end at x = L. "pinned" is simply supported.
 BOUNDARIES = ("pinned-pinned", "clamped-free", "pinned-free", "free-free", "clamped-clamped", "clamped-pinned")
@@ -64,6 +68,18 @@ def _characteristic(boundary):
     return (lambda x: np.sin(x) - np.cos(x) * np.tanh(x)), (lambda n: (n * np.pi, (n + 0.5) * np.pi))
 
 
+def _count(value, name):
+    return _v.bounded_int(value, name, 1, MAX_MODES, why="higher modes are not resolved; see beams.MAX_MODES")
+
+
+def _root(boundary, n):
+    """βL of elastic mode n (1-based): one Brent solve on the bracket that holds it alone."""
+    if boundary == "pinned-pinned":
+        return n * np.pi
+    f, bracket = _characteristic(boundary)
+    return brentq(f, *bracket(n), xtol=1e-15, rtol=4 * np.finfo(float).eps)
+
+
 def characteristic_roots(boundary, n_modes):
     r"""Roots :math:`\beta L` of the first ``n_modes`` elastic modes, ascending.
 
@@ -87,7 +103,7 @@ def characteristic_roots(boundary, n_modes):
     boundary : str
         One of :data:`BOUNDARIES`, naming the end at x = 0 first.
     n_modes : int
-        Number of elastic modes, at least 1.
+        Number of elastic modes, 1 to :data:`MAX_MODES`.
 
     Returns
     -------
@@ -103,12 +119,10 @@ def characteristic_roots(boundary, n_modes):
     [1.875104, 4.694091, 7.854757]
     """
     boundary = _boundary(boundary)
-    n_modes = _v.positive_int(n_modes, "n_modes")
-    n = np.arange(1, n_modes + 1)
+    n_modes = _count(n_modes, "n_modes")
     if boundary == "pinned-pinned":
-        return n * np.pi
-    f, bracket = _characteristic(boundary)
-    return np.array([brentq(f, *bracket(k), xtol=1e-15, rtol=4 * np.finfo(float).eps) for k in n])
+        return np.arange(1, n_modes + 1) * np.pi
+    return np.array([_root(boundary, k) for k in range(1, n_modes + 1)])
 
 
 def asymptotic_roots(boundary, n_modes):
@@ -129,7 +143,7 @@ def asymptotic_roots(boundary, n_modes):
     7.853982
     """
     boundary = _boundary(boundary)
-    n = np.arange(1, _v.positive_int(n_modes, "n_modes") + 1)
+    n = np.arange(1, _count(n_modes, "n_modes") + 1)
     return {
         "pinned-pinned": n * np.pi,
         "clamped-free": (2 * n - 1) * np.pi / 2,
@@ -172,7 +186,15 @@ def natural_frequencies(boundary, n_modes, *, flexural_stiffness, mass_per_lengt
     ei = _v.positive(_v.finite_scalar(flexural_stiffness, "flexural_stiffness"), "flexural_stiffness")
     m = _v.positive(_v.finite_scalar(mass_per_length, "mass_per_length"), "mass_per_length")
     length = _v.positive(_v.finite_scalar(length, "length"), "length")
-    return characteristic_roots(boundary, n_modes) ** 2 * np.sqrt(ei / (m * length**4))
+    roots = characteristic_roots(boundary, n_modes)
+    with np.errstate(over="ignore", under="ignore"):
+        # sqrt(EI/(m L^4)) as sqrt(EI)/sqrt(m)/L^2, so L^4 is never formed
+        omega = np.square(roots / length) * (np.sqrt(np.float64(ei)) / np.sqrt(m))
+    if not (np.all(np.isfinite(omega)) and np.all(omega > 0)):
+        raise ValueError(f"the frequencies leave the float range for flexural_stiffness={ei!r}, "
+                         f"mass_per_length={m!r}, length={length!r}: choose units that bring EI/(m L⁴) "
+                         "within about 1e-300 to 1e300")
+    return omega
 
 
 def _basis(xi, lam, order):
@@ -186,6 +208,18 @@ def _basis(xi, lam, order):
     ], axis=-1)
 
 
+def _gram(lam):
+    r""":math:`G_{ij} = \int_0^{\lambda} b_i b_j\,d\xi` of the bounded basis, in closed form (exact at any λ)."""
+    e, c, s = np.exp(-lam), np.cos(lam), np.sin(lam)
+    g01, g02, g03 = lam * e, 0.5 * (c + s - e), 0.5 * (s - c + e)
+    g12, g13, g23 = 0.5 * (e * (s - c) + 1.0), 0.5 * (1.0 - e * (s + c)), 0.5 * s * s
+    g00 = 0.5 * (1.0 - e * e)
+    return np.array([[g00, g01, g02, g03],
+                     [g01, g00, g12, g13],
+                     [g02, g12, 0.5 * lam + 0.25 * np.sin(2 * lam), g23],
+                     [g03, g13, g23, 0.5 * lam - 0.25 * np.sin(2 * lam)]])
+
+
 def _coefficients(boundary, lam):
     """Null vector of the boundary-condition matrix, normalised and signed."""
     left, right = boundary.split("-")
@@ -194,10 +228,8 @@ def _coefficients(boundary, lam):
     if s[-1] > 1e-8 * s[0]:  # cannot happen for a converged root; guard against misuse
         raise RuntimeError(f"no mode at βL = {lam!r} for {boundary} (smallest singular value {s[-1]:.1e})")
     coef = vt[-1]
-    # unit mean square, (1/L)∫φ² dx = 1, by Gauss-Legendre (exact for these smooth, bounded shapes)
-    nodes, weights = np.polynomial.legendre.leggauss(int(2 * lam) + 40)
-    xi = 0.5 * lam * (nodes + 1.0)
-    coef = coef / np.sqrt(0.5 * np.dot(weights, (_basis(xi, lam, 0) @ coef) ** 2))
+    # unit mean square, (1/L)∫φ² dx = (1/λ) cᵀGc = 1, with the Gram matrix in closed form (any mode number)
+    coef = coef / np.sqrt(coef @ _gram(lam) @ coef / lam)
     # sign: the first derivative at x = 0 that does not vanish is positive
     for k in range(4):
         value = _basis(0.0, lam, k) @ coef
@@ -220,7 +252,7 @@ def mode_shape(boundary, mode, x, *, length, derivative=0):
     boundary : str
         One of :data:`BOUNDARIES`.
     mode : int
-        Elastic mode number, 1-based (rigid-body modes are not counted).
+        Elastic mode number, 1 to :data:`MAX_MODES` (rigid-body modes are not counted).
     x : array_like
         Positions in [0, length].
     length : float
@@ -242,14 +274,19 @@ def mode_shape(boundary, mode, x, *, length, derivative=0):
     2.0
     """
     boundary = _boundary(boundary)
-    mode = _v.positive_int(mode, "mode")
+    mode = _count(mode, "mode")
     length = _v.positive(_v.finite_scalar(length, "length"), "length")
     x = _v.as_float_array(x, "x")
     if np.any(x < 0) or np.any(x > length * (1 + 1e-12)):
         raise ValueError(f"x must lie in [0, length] = [0, {length:g}]")
-    if derivative not in (0, 1, 2, 3) or isinstance(derivative, bool):
-        raise ValueError(f"derivative must be 0, 1, 2 or 3, got {derivative!r}")
-    lam = float(characteristic_roots(boundary, mode)[-1])
+    if isinstance(derivative, bool) or not isinstance(derivative, (int, np.integer)) or derivative not in (0, 1, 2, 3):
+        raise ValueError(f"derivative must be 0, 1, 2 or 3 (an int), got {derivative!r}")
+    lam = float(_root(boundary, mode))
     coef = _coefficients(boundary, lam)
     beta = lam / length
-    return (_basis(beta * x, lam, derivative) @ coef) * beta**derivative
+    with np.errstate(over="ignore", invalid="ignore"):
+        value = (_basis(np.minimum(beta * x, lam), lam, derivative) @ coef) * np.float64(beta) ** derivative
+    if not np.all(np.isfinite(value)):
+        raise ValueError(f"the {derivative}th derivative overflows the float range: length={length!r} is too small "
+                         "for these units")
+    return value

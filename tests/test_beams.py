@@ -129,11 +129,13 @@ def test_natural_frequencies_scale():
 def test_bad_input():
     with pytest.raises(ValueError, match="'pinned-pinned', 'clamped-free'"):
         beams.characteristic_roots("cantilever", 3)
-    with pytest.raises(ValueError, match="n_modes must be a positive integer"):
+    with pytest.raises(ValueError, match=r"n_modes must be an integer in \[1, 10000\]"):
         beams.characteristic_roots("clamped-free", 0)
-    with pytest.raises(ValueError, match="n_modes must be a positive integer"):
+    with pytest.raises(TypeError, match="n_modes must be an integer"):
         beams.characteristic_roots("clamped-free", 2.0)
-    with pytest.raises(ValueError, match="mode must be a positive integer"):
+    with pytest.raises(ValueError, match=r"n_modes must be an integer in \[1, 10000\]"):
+        beams.natural_frequencies("free-free", 10**6, flexural_stiffness=1.0, mass_per_length=1.0, length=1.0)
+    with pytest.raises(ValueError, match=r"mode must be an integer in \[1, 10000\]"):
         beams.mode_shape("clamped-free", 0, 0.5, length=1.0)
     with pytest.raises(ValueError, match=r"x must lie in \[0, length\]"):
         beams.mode_shape("clamped-free", 1, [0.5, 1.5], length=1.0)

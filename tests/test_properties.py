@@ -63,12 +63,28 @@ ANY_NUMBER = (st.floats(allow_nan=True, allow_infinity=True) | st.integers(-(2**
               | st.sampled_from([0.0, -0.0, 1e-300, -1e-300, 1e-12, 1.0 - 1e-15, 1.0 + 1e-15, np.pi / 2]))
 
 
-@pytest.mark.parametrize(("entry", "argument"), NUMERIC, ids=[f"{e.name}-{a}" for e, a in NUMERIC])
-@hsettings(max_examples=25)
-@given(value=ANY_NUMBER)
-def test_any_number_is_named_or_finite(entry, argument, value):
+def _any_number(entry, argument, value):
     if argument in entry.counts and isinstance(value, int) and abs(value) > registry.HUGE_COUNT:
         value = registry.HUGE_COUNT
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         assert registry.outcome(entry, argument, value) in (registry.NAMED, registry.FINITE)
+
+
+COMPUTING = [(e, a) for e, a in NUMERIC if not e.draws]
+DRAWING = [(e, a) for e, a in NUMERIC if e.draws]
+
+
+@pytest.mark.parametrize(("entry", "argument"), COMPUTING, ids=[f"{e.name}-{a}" for e, a in COMPUTING])
+@hsettings(max_examples=25)
+@given(value=ANY_NUMBER)
+def test_any_number_is_named_or_finite(entry, argument, value):
+    _any_number(entry, argument, value)
+
+
+@pytest.mark.parametrize(("entry", "argument"), DRAWING, ids=[f"{e.name}-{a}" for e, a in DRAWING])
+@hsettings(max_examples=6)
+@given(value=ANY_NUMBER)
+def test_any_number_is_named_or_drawn(entry, argument, value):
+    # the same check on calls that draw a figure (tens of ms each): fewer examples keep the suite fast
+    _any_number(entry, argument, value)

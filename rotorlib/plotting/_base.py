@@ -51,16 +51,19 @@ def _figure(fig):
     return fig
 
 
-def _data(value, name, *, ndim=1, length=None, finite=False):
-    """Plot data as a float array of ``ndim`` dimensions (and first-axis ``length``), named in every refusal.
+def _data(value, name, *, ndim=1, like=None, finite=True):
+    """Plot data as a float array of ``ndim`` dimensions, named in every refusal.
 
-    NaN and infinities are drawn as gaps, so they are allowed unless ``finite``.
+    ``like=(other_name, other_array)`` asks for as many rows as that array has.
+    Values must be finite unless ``finite`` is false (then NaN and infinities
+    are drawn as gaps).
     """
     array = _v.as_float_array(value, name) if finite else _v.real_array(value, name)
     if array.ndim != ndim or array.size == 0:
         raise ValueError(f"{name} must be a non-empty {ndim}-D array, got shape {array.shape}")
-    if length is not None and array.shape[0] != length:
-        raise ValueError(f"{name} must have {length} rows to match the other data, got shape {array.shape}")
+    if like is not None and array.shape[0] != like[1].shape[0]:
+        raise ValueError(f"{name} must have one row per entry of {like[0]} ({like[1].shape[0]}), "
+                         f"got shape {array.shape}")
     return array
 
 

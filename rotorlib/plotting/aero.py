@@ -58,12 +58,7 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     r = np.linspace(0.0, 1.0, n_r)
     psi = np.linspace(0.0, 2 * np.pi, n_psi)
     rr, pp = np.meshgrid(r, psi)
-    try:
-        raw = func(rr, pp)
-    except Exception as exc:  # the caller's function: say which call failed, keep its traceback
-        raise ValueError(f"func(r, psi) failed on the disk grid (r in [0, 1], psi in [0, 2π]): "
-                         f"{type(exc).__name__}: {exc}") from exc
-    values = _v.as_float_array(raw, "func(r, psi)")
+    values = _v.as_float_array(func(rr, pp), "func(r, psi)")  # the callback's own exceptions propagate
     if values.shape != rr.shape:
         raise ValueError(f"func(r, psi) must return an array of the grid's shape {rr.shape}, got {values.shape}")
     ax = _axes(ax, polar=True)

@@ -57,8 +57,8 @@ def free_vibration_frame(fig, t, x, *, envelope=None, ylim=None, title=None):
     """
     fig = _figure(fig)
     t = _data(t, "t")
-    x = _data(x, "x", length=t.size)
-    env = None if envelope is None else _data(envelope, "envelope", length=t.size)
+    x = _data(x, "x", like=("t", t))
+    env = None if envelope is None else _data(envelope, "envelope", like=("t", t))
     ylim = None if ylim is None else _pair(ylim, "ylim")
     _text(title, "title")
     ax = fig.add_subplot()
@@ -90,16 +90,17 @@ def forced_vibration_frame(fig, beta, amplification, t, x, *, frequency_ratio, d
         Frequency ratios of the D(β) curve.
     amplification : array_like, shape (n,)
         D at ``beta`` (infinities, at undamped resonance, are drawn as gaps).
+        Every other array here must be finite.
     t : array_like, shape (m,)
         Times, in natural periods.
     x : array_like, shape (m,)
         Response over the static deflection.
     frequency_ratio, damping_ratio : float
-        β and ζ of the operating point (marked, and named in the titles).
+        β ≥ 0 and ζ ≥ 0 of the operating point (marked, and named in the titles).
     steady_amplitude : float
         D at the operating point (may be infinite).
     phase : float
-        Phase lag φ at the operating point, rad.
+        Phase lag φ at the operating point, rad, in [0, π].
 
     Returns
     -------
@@ -107,12 +108,14 @@ def forced_vibration_frame(fig, beta, amplification, t, x, *, frequency_ratio, d
     """
     fig = _figure(fig)
     beta = _data(beta, "beta")
-    d_curve = _data(amplification, "amplification", length=beta.size)
+    d_curve = _data(amplification, "amplification", like=("beta", beta), finite=False)
     t = _data(t, "t")
-    x = _data(x, "x", length=t.size, finite=True)
-    b_here, z_here, phi = _v.finite_scalars(frequency_ratio=frequency_ratio, damping_ratio=damping_ratio, phase=phase)
-    if isinstance(steady_amplitude, bool) or np.ndim(steady_amplitude) != 0:
-        raise TypeError(f"steady_amplitude must be a real scalar, got {steady_amplitude!r}")
+    x = _data(x, "x", like=("t", t))
+    b_here = _v.nonnegative(_v.finite_scalar(frequency_ratio, "frequency_ratio"), "frequency_ratio")
+    z_here = _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio")
+    phi = _v.bounded(phase, "phase", 0.0, np.pi, unit=" rad")
+    if isinstance(steady_amplitude, bool) or isinstance(steady_amplitude, (str, bytes)) or np.ndim(steady_amplitude):
+        raise TypeError(f"steady_amplitude must be a real scalar, got {_describe(steady_amplitude)}")
     d_here = float(_v.real_array(steady_amplitude, "steady_amplitude"))
     if np.isnan(d_here) or d_here < 0:
         raise ValueError(f"steady_amplitude must be non-negative (inf at undamped resonance), got {d_here!r}")
@@ -165,7 +168,7 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     fig = _figure(fig)
     _instance(modal, ModalAnalysis, "modal")
     w = _data(frequencies, "frequencies")
-    amp = _data(amplitudes, "amplitudes", ndim=2, length=w.size)
+    amp = _data(amplitudes, "amplitudes", ndim=2, like=("frequencies", w))
     if amp.shape[1] != 2:
         raise ValueError(f"amplitudes must have shape ({w.size}, 2), one column per mass, got {amp.shape}")
     w_anti = None if anti_resonance is None else _v.finite_scalar(anti_resonance, "anti_resonance")
@@ -213,8 +216,8 @@ def beam_mode_frame(fig, x, shape, curvature, *, nodes=(), title=None):
     """
     fig = _figure(fig)
     x = _data(x, "x")
-    phi = _data(shape, "shape", length=x.size)
-    kappa = _data(curvature, "curvature", length=x.size)
+    phi = _data(shape, "shape", like=("x", x))
+    kappa = _data(curvature, "curvature", like=("x", x))
     nodes = _v.real_array(nodes, "nodes")
     if nodes.ndim != 1:
         raise ValueError(f"nodes must be a 1-D array of positions, got shape {nodes.shape}")
@@ -256,7 +259,9 @@ def rotating_beam_frame(fig, modes, *, errors=None, title=None):
     fig = _figure(fig)
     _instance(modes, BeamModes, "modes")
     n_modes = modes.shapes.shape[1]
-    errors = None if errors is None else _data(errors, "errors", length=n_modes)
+    errors = None if errors is None else _data(errors, "errors")
+    if errors is not None and errors.shape != (n_modes,):
+        raise ValueError(f"errors must have one entry per mode ({n_modes}), got shape {errors.shape}")
     _text(title, "title")
     ax = fig.add_subplot()
     beam_mode_shapes(modes, ax=ax)
@@ -317,8 +322,8 @@ def flap_frame(fig, psi, flap, harmonics, *, title=None):
     (Axes, Axes)
     """
     fig = _figure(fig)
-    psi = _data(psi, "psi", finite=True)
-    flap = _data(flap, "flap", length=psi.size)
+    psi = _data(psi, "psi")
+    flap = _data(flap, "flap", like=("psi", psi))
     if not isinstance(harmonics, dict) or not harmonics or not all(isinstance(k, str) for k in harmonics):
         raise TypeError(f"harmonics must be a non-empty dict of label -> coefficient, got {_describe(harmonics)}")
     values = np.degrees([_v.finite_scalar(v, f"harmonics[{k!r}]") for k, v in harmonics.items()])

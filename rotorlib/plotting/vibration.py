@@ -40,7 +40,7 @@ def time_response(t, responses, *, ax=None, xlabel="time t [s]", ylabel="displac
         for label, x in responses.items():
             if not isinstance(label, str):
                 raise TypeError(f"responses must be labelled by strings, got the key {label!r}")
-            curves[label] = _data(x, f"responses[{label!r}]", length=t.size)
+            curves[label] = _data(x, f"responses[{label!r}]", like=("t", t))
     else:
         x = _v.real_array(responses, "responses")
         if x.ndim not in (1, 2) or x.shape[0] != t.size:

@@ -59,7 +59,9 @@ def two_dof_frequencies(*, m1, m2, k1, k2):
         \mp \sqrt{\frac14\left(\frac{k_1+k_2}{m_1} + \frac{k_2}{m_2}\right)^2 - \frac{k_1k_2}{m_1m_2}}
 
     The lower root is computed as the product of the roots over the upper one,
-    which avoids the cancellation of the minus sign when the two are far apart.
+    which avoids the cancellation of the minus sign when the two are far apart,
+    and the discriminant is formed without squaring, so no ratio k/m in the
+    float range overflows.
 
     Parameters
     ----------
@@ -74,10 +76,15 @@ def two_dof_frequencies(*, m1, m2, k1, k2):
     [0.618034, 1.618034]
     """
     m1, m2, k1, k2 = _two_dof_parameters(m1, m2, k1, k2)
-    half_sum = 0.5 * ((k1 + k2) / m1 + k2 / m2)
-    product = k1 * k2 / (m1 * m2)
-    upper = half_sum + np.sqrt(half_sum**2 - product)
-    return np.sqrt(np.array([product / upper, upper]))
+    with np.errstate(over="ignore", invalid="ignore"):
+        a, b = np.float64(k1 + k2) / m1, np.float64(k2) / m2
+        # the square root of (a + b)^2/4 - k1 k2/(m1 m2) = (a - b)^2/4 + k2^2/(m1 m2), as a hypot: no squares
+        upper = 0.5 * (a + b) + np.hypot(0.5 * (a - b), np.sqrt(k2 / m1) * np.sqrt(b))
+        w = np.sqrt(np.array([(k1 / m1) * (b / upper), upper]))
+    if not (np.all(np.isfinite(w)) and np.all(w > 0)):
+        raise ValueError(f"the frequencies leave the float range for m1={m1!r}, m2={m2!r}, k1={k1!r}, k2={k2!r}: "
+                         "choose units that bring k/m within about 1e-300 to 1e300")
+    return w
 
 
 def _mass_stiffness(mass, stiffness):
@@ -192,9 +199,17 @@ def modal_response(t, *, mass, stiffness, x0=None, v0=None, force=None, forcing_
     q0, qd0, fq = phi.T @ m @ x0, phi.T @ m @ v0, phi.T @ f
     q = np.empty((t.size, n))
     for i, wi in enumerate(modal.frequencies):  # unit modal mass, modal stiffness wi^2
-        q[:, i] = forced_response(t, natural_frequency=wi, stiffness=wi * wi, force_amplitude=fq[i],
-                                  forcing_frequency=w, damping_ratio=zeta[i], x0=q0[i], v0=qd0[i])
-    return q @ phi.T
+        try:
+            q[:, i] = forced_response(t, natural_frequency=wi, stiffness=wi * wi, force_amplitude=fq[i],
+                                      forcing_frequency=w, damping_ratio=zeta[i], x0=q0[i], v0=qd0[i])
+        except ValueError as exc:  # out of float range: say which of our arguments drove mode i there
+            raise ValueError(f"mode {i + 1} leaves the float range: t, mass, stiffness, x0, v0, force, "
+                             f"forcing_frequency or modal_damping is too large for these units ({exc})") from None
+    with np.errstate(over="ignore", invalid="ignore"):
+        x = q @ phi.T
+    if not np.all(np.isfinite(x)):
+        raise ValueError("the response overflows the float range: x0, v0 or force is too large for these units")
+    return x
 
 
 def harmonic_response(frequencies, *, mass, stiffness, force, damping=None):
@@ -210,7 +225,7 @@ def harmonic_response(frequencies, *, mass, stiffness, force, damping=None):
     Parameters
     ----------
     frequencies : array_like, shape (n_w,)
-        ω in rad/s.
+        ω in rad/s, non-negative (a scalar is one frequency: the result has shape (1, n)).
     mass, stiffness : array_like, shape (n, n)
     force : array_like, shape (n,)
     damping : array_like, shape (n, n), optional
@@ -232,12 +247,21 @@ def harmonic_response(frequencies, *, mass, stiffness, force, damping=None):
     if c.shape != m.shape:
         raise ValueError(f"damping must have the shape of mass, {m.shape}, got {c.shape}")
     f = _vector(force, "force", n)
-    w = _v.nonnegative(_v.as_float_array(frequencies, "frequencies"), "frequencies")
+    w = np.atleast_1d(_v.nonnegative(_v.as_float_array(frequencies, "frequencies"), "frequencies"))
     if w.ndim != 1:
-        raise ValueError(f"frequencies must be a 1-D array, got shape {w.shape}")
-    dynamic = k[None] - (w**2)[:, None, None] * m[None] + 1j * w[:, None, None] * c[None]
-    try:
-        return np.linalg.solve(dynamic, np.broadcast_to(f.astype(complex), (w.size, n))[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        raise ValueError("a frequency coincides with a natural frequency of the undamped system: "
-                         "the steady amplitude is unbounded there (add damping or move the frequency)") from None
+        raise ValueError(f"frequencies must be a scalar or a 1-D array, got shape {w.shape}")
+    # divide the dynamic stiffness by s^2, s = max(1, w), so that w^2 never overflows: X = Y / s / s
+    s = np.maximum(1.0, w)[:, None, None]
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        ws = w[:, None, None] / s
+        dynamic = k[None] / s / s - np.square(ws) * m[None] + 1j * (ws / s) * c[None]
+        try:
+            y = np.linalg.solve(dynamic, np.broadcast_to(f.astype(complex), (w.size, n))[..., None])[..., 0]
+        except np.linalg.LinAlgError:
+            raise ValueError("a frequency coincides with a natural frequency of the undamped system: "
+                             "the steady amplitude is unbounded there (add damping or move the frequency)") from None
+        x = y / s[:, :, 0] / s[:, :, 0]
+    if not np.all(np.isfinite(x)):
+        raise ValueError("the steady amplitude overflows the float range: a frequency lies too close to a natural "
+                         "frequency of the undamped system (add damping), or force is too large for stiffness")
+    return x

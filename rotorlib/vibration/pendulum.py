@@ -33,9 +33,15 @@ def _params(length, amplitude, gravity):
     length = _v.positive(_v.finite_scalar(length, "length"), "length")
     gravity = _v.positive(_v.finite_scalar(gravity, "gravity"), "gravity")
     theta0 = _v.finite_scalar(amplitude, "amplitude")
-    if not 0 < abs(theta0) < np.pi:
+    if not 0 < abs(theta0) < np.pi or np.sin(abs(theta0) / 2) ** 2 >= 1.0:
+        # (the second test: so close to π that sin²(θ0/2) rounds to 1 and the period is infinite)
         raise ValueError(f"amplitude must satisfy 0 < |amplitude| < π rad (a swing, not a rotation), got {theta0!r}")
-    return length, theta0, np.sqrt(gravity / length)
+    with np.errstate(over="ignore", under="ignore"):
+        w0 = np.sqrt(np.float64(gravity) / length)
+    if not (np.isfinite(w0) and w0 > 0 and np.isfinite(1.0 / w0)):
+        raise ValueError(f"gravity/length = {gravity!r}/{length!r} leaves the float range: "
+                         "choose units that bring g/L within about 1e-300 to 1e300")
+    return length, theta0, w0
 
 
 def pendulum_response(t, *, length, amplitude, gravity=STANDARD_GRAVITY, linear=False):
@@ -67,7 +73,7 @@ def pendulum_response(t, *, length, amplitude, gravity=STANDARD_GRAVITY, linear=
     """
     t = _v.as_float_array(t, "t")
     _, theta0, w0 = _params(length, amplitude, gravity)
-    if linear:
+    if _v.boolean(linear, "linear"):
         return theta0 * np.cos(w0 * t)
     k = np.sin(abs(theta0) / 2)
     sn, _, _, _ = ellipj(ellipk(k * k) - w0 * t, k * k)
@@ -103,7 +109,7 @@ def pendulum_energy(theta, theta_dot, *, length, gravity=STANDARD_GRAVITY):
     Parameters
     ----------
     theta, theta_dot : array_like
-        Angle (rad) and angular velocity (rad/s).
+        Angle (rad) and angular velocity (rad/s); the two broadcast.
     length : float
         L in m.
     gravity : float, optional
@@ -113,4 +119,10 @@ def pendulum_energy(theta, theta_dot, *, length, gravity=STANDARD_GRAVITY):
     gravity = _v.positive(_v.finite_scalar(gravity, "gravity"), "gravity")
     theta = _v.as_float_array(theta, "theta")
     theta_dot = _v.as_float_array(theta_dot, "theta_dot")
-    return 0.5 * length**2 * theta_dot**2 + gravity * length * (1.0 - np.cos(theta))
+    _v.broadcast_shape(theta=theta, theta_dot=theta_dot)
+    with np.errstate(over="ignore", invalid="ignore"):
+        energy = 0.5 * np.square(length * theta_dot) + np.float64(gravity) * length * (1.0 - np.cos(theta))
+    if not np.all(np.isfinite(energy)):
+        raise ValueError("the energy overflows the float range (1.8e308 J/kg): length, gravity or theta_dot is "
+                         "too large for these units")
+    return energy

@@ -56,6 +56,15 @@ def _oscillator(t, natural_frequency, damping_ratio, x0, v0):
     )
 
 
+def _finite_or_refuse(x, **inputs):
+    """The response if every value is finite; else a refusal naming the inputs that drove it out of range."""
+    if np.all(np.isfinite(x)):
+        return x
+    named = ", ".join(f"{k}={v!r}" for k, v in inputs.items())
+    raise ValueError(f"the response overflows the float range (|x| < 1.8e308) for {named}: "
+                     "scale the problem (units) so that these products stay in range")
+
+
 def damping_regime(*, damping_ratio):
     """Name the regime of a damping ratio: ``"undamped"``, ``"underdamped"``,
     ``"critically damped"`` or ``"overdamped"``.
@@ -80,14 +89,14 @@ def damping_regime(*, damping_ratio):
 
 def _free(t, wn, zeta, x0, v0):
     """Exact free response on validated inputs (shared with the forced case)."""
-    a = wn * np.sqrt(abs(1.0 - zeta * zeta))  # damped frequency, or decay split
+    a = wn * (np.sqrt(abs(1.0 - zeta)) * np.sqrt(1.0 + zeta))  # damped frequency, or decay split; no zeta**2
     b = v0 + zeta * wn * x0
     if zeta < 1.0:
         # e^{-zeta wn t} (x0 cos at + b sin(at)/a); sin(at)/a = t sinc, exact as a -> 0
         return np.exp(-zeta * wn * t) * (x0 * np.cos(a * t) + b * t * np.sinc(a * t / np.pi))
     # zeta >= 1: e^{-zeta wn t} cosh(at) and sinh(at)/a rewritten with the slow
     # root r1 = -wn/(zeta + sqrt(zeta^2 - 1)) (no cancellation, no overflow).
-    r1 = -wn / (zeta + np.sqrt(zeta * zeta - 1.0))
+    r1 = -wn / (zeta + np.sqrt(zeta - 1.0) * np.sqrt(zeta + 1.0))
     r2 = -zeta * wn - a
     y = 2.0 * a * t
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -135,7 +144,11 @@ def free_response(t, *, natural_frequency, damping_ratio=0.0, x0=0.0, v0=0.0):
     >>> [round(float(v), 6) for v in x]
     [1.0, -0.416147]
     """
-    return _free(*_oscillator(t, natural_frequency, damping_ratio, x0, v0))
+    t, wn, zeta, x0, v0 = _oscillator(t, natural_frequency, damping_ratio, x0, v0)
+    with np.errstate(over="ignore", invalid="ignore"):
+        x = _free(t, wn, zeta, x0, v0)
+    return _finite_or_refuse(x, t=f"up to {np.max(t, initial=0.0):g}", natural_frequency=wn, damping_ratio=zeta,
+                             x0=x0, v0=v0)
 
 
 def forced_response(
@@ -205,20 +218,24 @@ def forced_response(
     p0 = _v.finite_scalar(force_amplitude, "force_amplitude")
     w = _v.nonnegative(_v.finite_scalar(forcing_frequency, "forcing_frequency"), "forcing_frequency")
 
-    xs = p0 / k
-    beta = w / wn
-    if zeta == 0.0:
-        # x_s/(1+beta) [sin wn t - wn t cos((w+wn)t/2) sinc((beta-1) wn t/2)]
-        delta = 0.5 * (w - wn) * t
-        forced = xs / (1.0 + beta) * (
-            np.sin(wn * t) - wn * t * np.cos(0.5 * (w + wn) * t) * np.sinc(delta / np.pi)
-        )
-        return forced + _free(t, wn, 0.0, x0, v0)
-    den = (1.0 - beta * beta) ** 2 + (2.0 * zeta * beta) ** 2
-    c_sin = xs * (1.0 - beta * beta) / den
-    c_cos = -xs * 2.0 * zeta * beta / den
-    steady = c_sin * np.sin(w * t) + c_cos * np.cos(w * t)
-    return steady + _free(t, wn, zeta, x0 - c_cos, v0 - c_sin * w)
+    inputs = dict(t=f"up to {np.max(t, initial=0.0):g}", natural_frequency=wn, stiffness=k, force_amplitude=p0,
+                  forcing_frequency=w, damping_ratio=zeta)
+    with np.errstate(over="ignore", invalid="ignore"):
+        xs = np.float64(p0) / k
+        beta = np.float64(w) / wn
+        if zeta == 0.0:
+            # x_s/(1+beta) [sin wn t - wn t cos((w+wn)t/2) sinc((beta-1) wn t/2)]
+            delta = 0.5 * (w - wn) * t
+            forced = xs / (1.0 + beta) * (
+                np.sin(wn * t) - wn * t * np.cos(0.5 * (w + wn) * t) * np.sinc(delta / np.pi)
+            )
+            return _finite_or_refuse(forced + _free(t, wn, 0.0, x0, v0), **inputs)
+        # steady part x_s D sin(wt - phi), with D and phi evaluated where they cannot overflow
+        amp = xs * float(amplification_factor(beta, damping_ratio=zeta))
+        phi = float(phase_angle(beta, damping_ratio=zeta))
+        c_sin, c_cos = amp * np.cos(phi), -amp * np.sin(phi)
+        steady = c_sin * np.sin(w * t) + c_cos * np.cos(w * t)
+        return _finite_or_refuse(steady + _free(t, wn, zeta, x0 - c_cos, v0 - c_sin * w), **inputs)
 
 
 def _ratios(frequency_ratio, damping_ratio):
@@ -263,10 +280,10 @@ def amplification_factor(frequency_ratio, *, damping_ratio):
     5.0
     """
     beta, zeta = _ratios(frequency_ratio, damping_ratio)
-    # (1 - beta^2)^2 + (2 zeta beta)^2 with as few temporaries as possible
-    den = np.array(np.square(1.0 - np.square(beta)) + np.square(2.0 * zeta * beta), copy=None, ndmin=0)
-    np.sqrt(den, out=den)
-    with np.errstate(divide="ignore"):
+    with np.errstate(over="ignore", divide="ignore"):  # huge beta or zeta: den = inf, D = 0, the limit
+        # (1 - beta^2)^2 + (2 zeta beta)^2 with as few temporaries as possible
+        den = np.array(np.square(1.0 - np.square(beta)) + np.square(2.0 * zeta * beta), copy=None, ndmin=0)
+        np.sqrt(den, out=den)
         return _scalar_if_0d(np.divide(1.0, den, out=den))
 
 
@@ -297,7 +314,10 @@ def phase_angle(frequency_ratio, *, damping_ratio):
     True
     """
     beta, zeta = _ratios(frequency_ratio, damping_ratio)
-    phi = np.arctan2(2.0 * zeta * beta, 1.0 - beta * beta)
+    # atan2(2 zeta beta, 1 - beta^2) with both arguments divided by beta > 0: nothing overflows for huge beta
+    with np.errstate(divide="ignore", over="ignore"):
+        safe = np.where(beta > 0, beta, 1.0)
+        phi = np.where(beta > 0, np.arctan2(2.0 * zeta, 1.0 / safe - safe), 0.0)
     phi = np.where((zeta == 0) & (beta == 1), 0.5 * np.pi, phi)
     return _scalar_if_0d(phi)
 
@@ -340,7 +360,7 @@ def frequency_response(frequency_ratio, *, damping_ratio):
     Parameters
     ----------
     frequency_ratio : array_like, shape (n,)
-        β values, non-negative.
+        β values, non-negative (a scalar is taken as one value).
     damping_ratio : array_like, shape (m,)
         ζ values, non-negative (a scalar is taken as one value).
 
@@ -356,7 +376,7 @@ def frequency_response(frequency_ratio, *, damping_ratio):
     >>> fr.amplification.shape
     (2, 2)
     """
-    beta = _v.nonnegative(_v.as_float_array(frequency_ratio, "frequency_ratio"), "frequency_ratio")
+    beta = np.atleast_1d(_v.nonnegative(_v.as_float_array(frequency_ratio, "frequency_ratio"), "frequency_ratio"))
     zeta = _v.nonnegative(_v.as_float_array(damping_ratio, "damping_ratio"), "damping_ratio")
     if beta.ndim != 1 or beta.size == 0:
         raise ValueError(f"frequency_ratio must be a non-empty 1-D array, got shape {beta.shape}")

@@ -56,13 +56,8 @@ def _check_figsize(figsize):
 
 
 def _draw(draw, fig, params):
-    """Run the caller's ``draw`` and check that it drew something, naming it if not."""
-    try:
-        draw(fig, **params)
-    except (TypeError, ValueError):
-        raise  # rotorlib's own refusals already name the bad parameter
-    except Exception as exc:
-        raise ValueError(f"draw(fig, {_params_text(params)}) raised {type(exc).__name__}: {exc}") from exc
+    """Run the caller's ``draw`` (its own exceptions propagate) and check that it drew something."""
+    draw(fig, **params)
     if not fig.axes:
         raise ValueError(f"draw(fig, {_params_text(params)}) drew nothing: it must add Axes to the figure it is given")
 

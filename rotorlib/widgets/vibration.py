@@ -78,6 +78,8 @@ def forced_vibration_explorer(fig, *, damping_ratio, frequency_ratio, beta_max=3
     from .. import plotting
     from ..vibration import amplification_factor, forced_response, phase_angle
 
+    frequency_ratio = _v.finite_scalar(frequency_ratio, "frequency_ratio")  # one operating point: scalars
+    damping_ratio = _v.finite_scalar(damping_ratio, "damping_ratio")
     beta_max = _v.positive(_v.finite_scalar(beta_max, "beta_max"), "beta_max")
     periods = _v.bounded_int(periods, "periods", 1, 1000)
     beta = np.linspace(0.0, beta_max, 601)

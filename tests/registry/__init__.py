@@ -56,6 +56,9 @@ class Entry:
         Argument name -> why it is not mutated (for example a plotting Axes).
     allow_inf
         The result may hold infinities by design (say why in a comment).
+    draws
+        The call draws a matplotlib figure (tens of ms each): the hypothesis test
+        gives it fewer examples, so the suite stays fast.
     """
 
     target: Any
@@ -65,6 +68,7 @@ class Entry:
     aliases: dict = field(default_factory=dict)
     skip: dict = field(default_factory=dict)
     allow_inf: bool = False
+    draws: bool = False
 
     @property
     def name(self):

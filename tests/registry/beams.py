@@ -1,0 +1,16 @@
+"""Registry entries: rotorlib.beams (analytical Euler-Bernoulli beams)."""
+
+import numpy as np
+
+from rotorlib import beams
+
+from . import Entry
+
+ENTRIES = [
+    Entry(beams.characteristic_roots, dict(boundary="clamped-free", n_modes=3), counts=("n_modes",)),
+    Entry(beams.asymptotic_roots, dict(boundary="free-free", n_modes=3), counts=("n_modes",)),
+    Entry(beams.natural_frequencies, dict(boundary="pinned-free", n_modes=2, flexural_stiffness=2.0,
+                                          mass_per_length=0.5, length=3.0), counts=("n_modes",)),
+    Entry(beams.mode_shape, dict(boundary="clamped-free", mode=2, x=np.linspace(0.0, 1.5, 5), length=1.5,
+                                 derivative=1), counts=("mode", "derivative")),
+]
