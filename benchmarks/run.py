@@ -88,7 +88,7 @@ def _book_cubic_frequencies(speed, n_elements=200, n_modes=5):
 @benchmark("rotating beam, 5 modes at λ = 12: default vs book (200 cubic, loop, dense)", target_ratio=30.0)
 def rotating_beam():
     def candidate():
-        return rl.fem.uniform_beam_frequencies(12.0, 5)
+        return rl.fem.uniform_beam_frequencies(speed=12.0, n_modes=5)
 
     def baseline():
         return _book_cubic_frequencies(12.0)
@@ -105,14 +105,14 @@ def campbell_sweep():
     beam = rl.fem.RotatingBeam.uniform()
 
     def candidate():
-        return rl.fem.campbell(beam, speeds, 5).frequencies
+        return rl.fem.campbell(beam, speeds=speeds, n_modes=5).frequencies
 
     def baseline():
         return np.array([_book_cubic_frequencies(s) for s in speeds])
 
     def check():  # the book approach's error: round-off of its dense solve, ~1e-6 on mode 1 at low speed
         return np.max(np.abs(np.array([_book_cubic_frequencies(s) for s in speeds[::20]])
-                             / rl.fem.campbell(beam, speeds[::20], 5).frequencies - 1))
+                             / rl.fem.campbell(beam, speeds=speeds[::20], n_modes=5).frequencies - 1))
 
     return candidate, baseline, check
 

@@ -26,6 +26,7 @@ __all__ = [
     "choice",
     "finite_scalar",
     "finite_scalars",
+    "harmonics",
     "hub_offset",
     "nonnegative",
     "positive",
@@ -264,9 +265,25 @@ def hub_offset(value, name="hub_offset"):
 
 
 def callback_output(func, name, *args, shape):
-    """``func(*args)`` of a user callback, checked by :func:`callback_values`; a failure inside it names it."""
-    try:
-        out = func(*args)
-    except Exception as exc:  # the caller's own code: say which callback failed and how
-        raise ValueError(f"{name} raised {type(exc).__name__} when called: {exc}") from exc
-    return callback_values(out, name, shape)
+    """``func(*args)`` of a user callback, checked by :func:`callback_values` (its own exceptions propagate)."""
+    return callback_values(func(*args), name, shape)
+
+
+def harmonics(value, name="harmonics", *, most=1000):
+    """Harmonic numbers n (of nP lines): an integer or a 1-D collection of integers in [1, most], at most ``most``.
+
+    Integer-valued floats are accepted (``np.arange(1.0, 5.0)``); a ``range`` is checked by its length
+    before it is expanded.
+    """
+    if isinstance(value, range) or (hasattr(value, "__len__") and not isinstance(value, (str, bytes, np.ndarray))):
+        if len(value) > most:
+            raise ValueError(f"{name} must hold at most {most} harmonics, got {len(value)}")
+    array = as_float_array(value, name)
+    if array.ndim > 1:
+        raise ValueError(f"{name} must be an integer or a 1-D sequence of integers, got shape {array.shape}")
+    array = array.reshape(-1)
+    if array.size > most:
+        raise ValueError(f"{name} must hold at most {most} harmonics, got {array.size}")
+    if np.any(array != np.round(array)) or np.any(array < 1) or np.any(array > most):
+        raise ValueError(f"{name} must be integers from 1 to {most}, got {_describe(value)}")
+    return [int(n) for n in array]

@@ -359,17 +359,22 @@ class CampbellDiagram:
             return self.frequencies / self.speeds[:, None]
 
     def crossings(self, harmonics=range(1, 11)):
-        """Speeds where a mode crosses an nP line ω̄ = nλ, by linear interpolation.
-
-        Returns a list of ``(mode, n, speed, frequency)`` (mode 1-based).
+        """Speeds where a mode crosses an nP line ω̄ = nλ, by linear interpolation between speeds.
 
         Parameters
         ----------
-        harmonics : iterable of int
-            The n of the nP lines searched (default 1..10).
+        harmonics : int or iterable of int
+            The n of the nP lines searched, each from 1 to 1000 (default 1..10).
+
+        Returns
+        -------
+        list of (int, int, float, float)
+            ``(mode, n, speed, frequency)`` for each crossing, mode 1-based.
         """
+        from . import _validation as _v
+
         out = []
-        for n in harmonics:
+        for n in _v.harmonics(harmonics):
             gap = self.frequencies - n * self.speeds[:, None]
             for j in range(gap.shape[1]):
                 idx = np.flatnonzero(np.sign(gap[:-1, j]) * np.sign(gap[1:, j]) < 0)
@@ -386,9 +391,14 @@ class CampbellDiagram:
         ----------
         ax : matplotlib Axes, optional
             The Axes to draw on; a new figure's Axes when None.
-        harmonics : iterable of int
-            The n of the nP lines drawn (default 1..10).
+        harmonics : int or iterable of int
+            The n of the nP lines drawn, each from 1 to 1000 (default 1..10).
+
+        Returns
+        -------
+        matplotlib Axes
         """
+        from . import _validation as _v
         from . import plotting
 
-        return plotting.campbell_diagram(self, ax=ax, harmonics=harmonics)
+        return plotting.campbell_diagram(self, ax=ax, harmonics=_v.harmonics(harmonics))

@@ -59,14 +59,33 @@ def test_galerkin_sine_basis_converges():
     assert np.polyfit(np.log(n), np.log(err), 1)[0] == pytest.approx(-2.0, abs=0.05)
 
 
+def test_many_elements_are_cheap_and_nodally_exact():
+    # the tridiagonal solve: 100 000 elements (the limit) in linear memory; nodes exact up to round-off
+    sol = fem.bar_fe(linear, n_elements=fem.bar.MAX_BAR_ELEMENTS, length=L, axial_stiffness=EA)
+    nodes = np.linspace(0, L, 5)
+    assert sol(nodes) == pytest.approx(F0 * (L**2 * nodes / 2 - nodes**3 / 6) / (EA * L), rel=1e-9, abs=1e-12)
+
+
 def test_bad_input():
     with pytest.raises(TypeError, match="load must be a function"):
         fem.bar_fe(1.0, n_elements=3)
-    with pytest.raises(ValueError, match="n_elements must be a positive integer"):
+    with pytest.raises(ValueError, match=r"n_elements must be an integer in \[1, 100000\]"):
         fem.bar_fe(constant, n_elements=0)
-    with pytest.raises(ValueError, match="basis must be 'sine' or 'polynomial'"):
+    with pytest.raises(ValueError, match=r"n_elements must be an integer in \[1, 100000\]"):
+        fem.bar_fe(constant, n_elements=10**9)
+    with pytest.raises(ValueError, match=r"n_terms must be an integer in \[1, 15\]"):
+        fem.bar_galerkin(constant, n_terms=16, basis="polynomial")
+    with pytest.raises(ValueError, match="basis must be one of 'sine', 'polynomial'"):
         fem.bar_galerkin(constant, n_terms=3, basis="chebyshev")
     with pytest.raises(ValueError, match="x must lie in"):
         fem.bar_exact([3.0], constant, length=L)
+    with pytest.raises(ValueError, match="x must lie in"):
+        fem.bar_fe(constant, n_elements=3, length=L).strain([L + 0.1])
     with pytest.raises(ValueError, match="axial_stiffness must be positive"):
         fem.bar_fe(constant, n_elements=3, axial_stiffness=0.0)
+    with pytest.raises(ValueError, match="load returned a value that is not finite"):
+        fem.bar_fe(lambda x: np.full_like(x, np.nan), n_elements=3)
+    with pytest.raises(ValueError, match="load must return an array of shape"):
+        fem.bar_galerkin(lambda x: np.ones(2), n_terms=3)
+    with pytest.raises(ValueError, match="beyond double precision"):
+        fem.bar_fe(constant, n_elements=3, length=1e300)

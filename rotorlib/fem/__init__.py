@@ -9,13 +9,15 @@
 - :mod:`~rotorlib.fem.aero`: aerodynamic load vectors and motion-dependent
   matrices, and the modal reduction to a few periodic-coefficient equations;
 - :mod:`~rotorlib.fem.series`: the same frequencies to 30 digits by the
-  Frobenius power series (Wright et al. 1982), an independent check.
+  Frobenius power series (Wright et al. 1982), an independent check: its
+  roots are bracketed by a scan of the characteristic determinant, never
+  started from the finite-element values.
 """
 
 from .aero import AeroMatrices, ReducedRotorModel, aero_matrices, aero_scale, reduce
 from .bar import BarSolution, bar_exact, bar_fe, bar_galerkin
 from .basis import hermite_cubic
-from .beam import ROOTS, RotatingBeam, uniform_beam_frequencies
+from .beam import ROOTS, ElementQuadrature, RotatingBeam, uniform_beam_frequencies
 from .campbell import campbell
 from .series import frobenius_frequencies
 
@@ -23,6 +25,7 @@ __all__ = [
     "ROOTS",
     "AeroMatrices",
     "BarSolution",
+    "ElementQuadrature",
     "ReducedRotorModel",
     "RotatingBeam",
     "aero_matrices",

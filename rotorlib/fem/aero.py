@@ -38,11 +38,28 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validation as _v
+from ..aero import BladeForcing
+from .beam import RotatingBeam, _speed
 
 __all__ = ["AeroMatrices", "ReducedRotorModel", "aero_matrices", "aero_scale", "reduce"]
 
 
-def aero_scale(lock_number, speed, hub_offset=0.0):
+#: Largest Lock number accepted (as rotorlib.flap): real blades have 2-15.
+MAX_LOCK_NUMBER = 100.0
+#: Largest aerodynamic factor s accepted by :func:`reduce`: :func:`aero_scale` stays below 5e7
+#: (γ ≤ 100, λ ≤ 1000, any offset); real blades have s of order 10-1000.
+MAX_SCALE = 1e8
+
+
+def _beam_and_forcing(beam, forcing):
+    if not isinstance(beam, RotatingBeam):
+        raise TypeError(f"beam must be a RotatingBeam, got {type(beam).__name__}")
+    if not isinstance(forcing, BladeForcing):
+        raise TypeError(f"forcing must be a BladeForcing (from rotorlib.aero.blade_forcing), "
+                        f"got {type(forcing).__name__}")
+
+
+def aero_scale(*, lock_number, speed, hub_offset=0.0):
     r"""The factor s for a uniform blade: :math:`s = \gamma\lambda^2\,\frac{1 - h^3}{6(1 - h)}`, h = e/R.
 
     From :math:`\tfrac12\rho ca\,\Omega^2R^2L^3/EI` with the Lock number
@@ -52,22 +69,29 @@ def aero_scale(lock_number, speed, hub_offset=0.0):
     Parameters
     ----------
     lock_number : float
-        γ ≥ 0.
+        γ in [0, 100].
     speed : float
-        λ = Ω sqrt(mL⁴/EI).
+        λ = Ω sqrt(mL⁴/EI), in [0, :data:`~rotorlib.fem.beam.MAX_SPEED`].
     hub_offset : float, optional
         h = e/R in [0, 1).
 
+    Returns
+    -------
+    float
+        s, dimensionless.
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Section 2.14.
+
     Examples
     --------
-    >>> aero_scale(6.0, 2.0)
+    >>> aero_scale(lock_number=6.0, speed=2.0)
     4.0
     """
-    gamma = _v.nonnegative(_v.finite_scalar(lock_number, "lock_number"), "lock_number")
-    lam = _v.nonnegative(_v.finite_scalar(speed, "speed"), "speed")
-    h = _v.nonnegative(_v.finite_scalar(hub_offset, "hub_offset"), "hub_offset")
-    if h >= 1:
-        raise ValueError(f"hub_offset must lie in [0, 1), got {h!r}")
+    gamma = _v.bounded(lock_number, "lock_number", 0.0, MAX_LOCK_NUMBER, why="real blades: 2-15")
+    lam = _speed(speed)
+    h = _v.hub_offset(hub_offset)
     return gamma * lam * lam * (1.0 - h**3) / (6.0 * (1.0 - h))
 
 
@@ -90,7 +114,13 @@ class AeroMatrices:
     stiffness: list
 
     def at(self, psi):
-        """Q(ψ), C_a(ψ), D_a(ψ) summed over the terms at one azimuth."""
+        """Q(ψ), C_a(ψ), D_a(ψ) summed over the terms at one azimuth.
+
+        Parameters
+        ----------
+        psi : float
+            Azimuth ψ (rad).
+        """
         psi = _v.finite_scalar(psi, "psi")
         return _combine(self.loads, psi), _combine(self.damping, psi), _combine(self.stiffness, psi)
 
@@ -106,36 +136,33 @@ def aero_matrices(beam, forcing):
     Parameters
     ----------
     beam : RotatingBeam
+        The blade model (its hub offset sets r = e/R + (L/R)ξ).
     forcing : BladeForcing
         From :func:`rotorlib.aero.blade_forcing`.
 
     Returns
     -------
-    AeroMatrices (free degrees of freedom)
+    AeroMatrices
+        On the free degrees of freedom.
     """
-    q = beam._quad
+    _beam_and_forcing(beam, forcing)
+    q = beam.quadrature
     hub = beam.hub_offset
     ratio = 1.0 - hub                                     # L/R
-    radius = hub + ratio * q["x"]                         # r = x/R at the Gauss points, (E, Q)
+    radius = hub + ratio * q.points                       # r = x/R at the Gauss points, (E, Q)
     out = {"1": [], "rate": [], "slope": []}
     for term in forcing.terms:
-        weight = q["jac"] * radius**term.power
+        weight = q.weights * radius**term.power
         if term.multiplies == "1":
-            local = np.einsum("eq,eqa->ea", weight, q["n0"])
-            out["1"].append((term, _vector(beam, local)))
+            local = np.einsum("eq,eqa->ea", weight, q.values)
+            out["1"].append((term, beam.assemble_vector(local)))
         elif term.multiplies == "rate":
-            local = ratio * np.einsum("eq,eqa,eqb->eab", weight, q["n0"], q["n0"])
-            out["rate"].append((term, beam._scatter(local).toarray()))
+            local = ratio * np.einsum("eq,eqa,eqb->eab", weight, q.values, q.values)
+            out["rate"].append((term, beam.assemble_matrix(local).toarray()))
         else:
-            local = np.einsum("eq,eqa,eqb->eab", weight, q["n0"], q["n1"])
-            out["slope"].append((term, beam._scatter(local).toarray()))
+            local = np.einsum("eq,eqa,eqb->eab", weight, q.values, q.slopes)
+            out["slope"].append((term, beam.assemble_matrix(local).toarray()))
     return AeroMatrices(loads=out["1"], damping=out["rate"], stiffness=out["slope"])
-
-
-def _vector(beam, local):
-    full = np.zeros(beam.n_total)
-    np.add.at(full, beam._dofs, local)
-    return full[beam._free]
 
 
 @dataclass(frozen=True, eq=False)
@@ -163,7 +190,13 @@ class ReducedRotorModel:
     _loads: list
 
     def coefficients(self, psi):
-        """A, B(ψ), C(ψ), D(ψ) at one azimuth ψ (rad)."""
+        """A, B(ψ), C(ψ), D(ψ) at one azimuth ψ (rad).
+
+        Parameters
+        ----------
+        psi : float
+            Azimuth ψ (rad).
+        """
         psi = _v.finite_scalar(psi, "psi")
         n = self.mass.shape[0]
         b = -self.scale * _combine(self._damping, psi) if self._damping else np.zeros((n, n))
@@ -178,23 +211,31 @@ def reduce(beam, forcing, *, speed, n_modes, scale):
     Parameters
     ----------
     beam : RotatingBeam
+        The blade model.
     forcing : BladeForcing
+        From :func:`rotorlib.aero.blade_forcing`.
     speed : float
-        λ.
+        λ = Ω sqrt(mL⁴/EI), in [0, :data:`~rotorlib.fem.beam.MAX_SPEED`].
     n_modes : int
+        Number of modes kept, at most the beam's degrees of freedom.
     scale : float
-        s (:func:`aero_scale` for a uniform blade), ≥ 0.
+        s (:func:`aero_scale` for a uniform blade), in [0, 1e8].
 
     Returns
     -------
     ReducedRotorModel
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Section 2.14, Eqs. (2.58)-(2.61).
     """
-    speed = _v.nonnegative(_v.finite_scalar(speed, "speed"), "speed")
-    scale = _v.nonnegative(_v.finite_scalar(scale, "scale"), "scale")
+    _beam_and_forcing(beam, forcing)
+    speed = _speed(speed)
+    scale = _v.bounded(scale, "scale", 0.0, MAX_SCALE, why="aero_scale never exceeds 5e7")
     phi = beam.modes(speed, n_modes, points=2).vectors
     mats = aero_matrices(beam, forcing)
     mass = speed**2 * (phi.T @ (beam.mass_matrix() @ phi))
-    stiff = phi.T @ (beam.stiffness_matrix(speed) @ phi)
+    stiff = phi.T @ (beam.stiffness_matrix(speed=speed) @ phi)
     return ReducedRotorModel(
         modes=phi, mass=mass, structural_stiffness=stiff, scale=scale,
         _damping=[(t, phi.T @ m @ phi) for t, m in mats.damping],

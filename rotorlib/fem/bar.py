@@ -17,12 +17,20 @@ Ganguli & Panchore (2016), Sections 2.2-2.5, Eqs. (2.1)-(2.14); Hutton (2005), C
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.linalg import solve_banded
 
 from .. import _validation as _v
 
-__all__ = ["BarSolution", "bar_exact", "bar_fe", "bar_galerkin"]
+__all__ = ["MAX_BAR_ELEMENTS", "MAX_GALERKIN_TERMS", "BarSolution", "bar_exact", "bar_fe", "bar_galerkin"]
 
 _POINTS = 40
+#: Most linear elements: the error between nodes (~h²/8 of u'') is 1e-11 there, and the tridiagonal
+#: solve keeps memory linear (~10 MB at the limit).
+MAX_BAR_ELEMENTS = 100_000
+#: Most Galerkin terms per basis. Sine: the error falls like N⁻² (4e-9 at 1000) while the dense
+#: (4N + 40) x N quadrature grows like N². Polynomial: the monomials' Gram matrix loses digits like
+#: e^(3.5N); measured on a load e^(2x), the error is smallest at N = 10 (3e-11) and only grows after 15.
+MAX_GALERKIN_TERMS = {"sine": 1000, "polynomial": 15}
 
 
 def _inputs(load, length, axial_stiffness):
@@ -30,6 +38,26 @@ def _inputs(load, length, axial_stiffness):
         raise TypeError(f"load must be a function f(x) of position, got {load!r}")
     return (_v.positive(_v.finite_scalar(length, "length"), "length"),
             _v.positive(_v.finite_scalar(axial_stiffness, "axial_stiffness"), "axial_stiffness"))
+
+
+def _load(load, x):
+    """f(x) of the caller's load function, checked for shape and finiteness."""
+    return _v.callback_output(load, "load", x, shape=np.shape(x))
+
+
+def _finite(u):
+    """The displacements, unless load, length and axial_stiffness together overflow double precision."""
+    if not np.all(np.isfinite(u)):
+        raise ValueError("load, length and axial_stiffness give displacements beyond double precision "
+                         "(about f L²/EA > 1e308): rescale them")
+    return u
+
+
+def _positions(x, length):
+    x = _v.as_float_array(x, "x")
+    if np.any(x < 0) or np.any(x > length):
+        raise ValueError(f"x must lie in [0, length] = [0, {length:g}]")
+    return x
 
 
 def _gauss(lo, hi, n=_POINTS):
@@ -59,12 +87,12 @@ def bar_exact(x, load, *, length=1.0, axial_stiffness=1.0):
     0.5
     """
     length, ea = _inputs(load, length, axial_stiffness)
-    x = _v.as_float_array(x, "x")
-    if np.any(x < 0) or np.any(x > length):
-        raise ValueError(f"x must lie in [0, length] = [0, {length:g}]")
+    x = _positions(x, length)
     t1, w1 = _gauss(np.zeros_like(x), x)
     t2, w2 = _gauss(x, np.full_like(x, length))
-    return (np.sum(w1 * t1 * load(t1), axis=-1) + x * np.sum(w2 * load(t2), axis=-1)) / ea
+    with np.errstate(over="ignore", invalid="ignore"):
+        u = (np.sum(w1 * t1 * _load(load, t1), axis=-1) + x * np.sum(w2 * _load(load, t2), axis=-1)) / ea
+    return _finite(u)
 
 
 @dataclass(frozen=True, eq=False)
@@ -76,20 +104,44 @@ class BarSolution:
     coefficients : ndarray
         Nodal displacements (finite elements) or basis coefficients (Galerkin).
     method : str
+        Which approximation produced it, e.g. ``"linear FE, 8 elements"``.
+    length : float
+        L, the bar's length: u and du/dx are defined on [0, L].
     """
 
     coefficients: np.ndarray
     method: str
+    length: float
     _evaluate: object
     _strain: object
 
     def __call__(self, x):
-        """u(x)."""
-        return self._evaluate(np.asarray(x, dtype=float))
+        """u(x), the approximate displacement.
+
+        Parameters
+        ----------
+        x : array_like
+            Positions along the bar, 0 ≤ x ≤ L (units of ``length``).
+
+        Returns
+        -------
+        ndarray, shape of ``x``
+        """
+        return self._evaluate(_positions(x, self.length))
 
     def strain(self, x):
-        """du/dx at x."""
-        return self._strain(np.asarray(x, dtype=float))
+        """du/dx, the approximate strain.
+
+        Parameters
+        ----------
+        x : array_like
+            Positions along the bar, 0 ≤ x ≤ L (units of ``length``).
+
+        Returns
+        -------
+        ndarray, shape of ``x``
+        """
+        return self._strain(_positions(x, self.length))
 
 
 def bar_fe(load, *, n_elements, length=1.0, axial_stiffness=1.0):
@@ -114,26 +166,33 @@ def bar_fe(load, *, n_elements, length=1.0, axial_stiffness=1.0):
     0.5
     """
     length, ea = _inputs(load, length, axial_stiffness)
-    n = _v.positive_int(n_elements, "n_elements")
+    n = _v.bounded_int(n_elements, "n_elements", 1, MAX_BAR_ELEMENTS,
+                       why="the error between nodes is already ~1e-11 at the limit")
     nodes = np.linspace(0.0, length, n + 1)
     h = length / n
-    k = np.zeros((n + 1, n + 1))
-    f = np.zeros(n + 1)
-    ke = ea / h * np.array([[1.0, -1.0], [-1.0, 1.0]])
     x, w = _gauss(nodes[:-1], nodes[1:], 8)
     s = (x - nodes[:-1, None]) / h
-    fe = np.stack([np.sum(w * load(x) * (1 - s), axis=-1), np.sum(w * load(x) * s, axis=-1)], axis=-1)
-    for e in range(n):
-        k[e:e + 2, e:e + 2] += ke
-        f[e:e + 2] += fe[e]
+    f_x = _load(load, x)
+    fe = np.stack([np.sum(w * f_x * (1 - s), axis=-1), np.sum(w * f_x * s, axis=-1)], axis=-1)
+    f = np.zeros(n + 1)
+    np.add.at(f, np.arange(n), fe[:, 0])
+    np.add.at(f, np.arange(1, n + 1), fe[:, 1])
+    # the assembled stiffness EA/h [[1, -1], [-1, 1]] per element is tridiagonal: 2, -1 inside, 1 at the tip
+    bands = np.zeros((3, n))
+    bands[0, 1:] = -ea / h
+    bands[1, :] = 2.0 * ea / h
+    bands[1, -1] = ea / h
+    bands[2, :-1] = -ea / h
     u = np.zeros(n + 1)
-    u[1:] = np.linalg.solve(k[1:, 1:], f[1:])
+    with np.errstate(over="ignore", invalid="ignore"):
+        u[1:] = solve_banded((1, 1), bands, f[1:], check_finite=False)
+    _finite(u)
 
     def strain(xx):
         element = np.clip(np.searchsorted(nodes, xx, side="right") - 1, 0, n - 1)
         return np.diff(u)[element] / h
 
-    return BarSolution(coefficients=u, method=f"linear FE, {n} elements",
+    return BarSolution(coefficients=u, method=f"linear FE, {n} elements", length=length,
                        _evaluate=lambda xx: np.interp(xx, nodes, u), _strain=strain)
 
 
@@ -162,9 +221,9 @@ def bar_galerkin(load, *, n_terms, length=1.0, axial_stiffness=1.0, basis="sine"
     0.5
     """
     length, ea = _inputs(load, length, axial_stiffness)
-    n = _v.positive_int(n_terms, "n_terms")
-    if basis not in ("sine", "polynomial"):
-        raise ValueError(f"basis must be 'sine' or 'polynomial', got {basis!r}")
+    basis = _v.choice(basis, "basis", ("sine", "polynomial"))
+    n = _v.bounded_int(n_terms, "n_terms", 1, MAX_GALERKIN_TERMS[basis],
+                       why=f"for the {basis} basis: beyond, round-off or cost grow without gain")
     j = np.arange(1, n + 1)
     if basis == "sine":
         k = (2 * j - 1) * np.pi / (2 * length)
@@ -181,8 +240,10 @@ def bar_galerkin(load, *, n_terms, length=1.0, axial_stiffness=1.0, basis="sine"
         def dphi(x):
             return j * (np.asarray(x)[..., None] / length) ** (j - 1) / length
     x, w = _gauss(np.array(0.0), np.array(length), 4 * n + 40)
-    stiffness = ea * np.einsum("q,qi,qj->ij", w, dphi(x), dphi(x))
-    force = np.einsum("q,qi->i", w, phi(x) * load(x)[:, None])
-    c = np.linalg.solve(stiffness, force)
-    return BarSolution(coefficients=c, method=f"Galerkin, {n} {basis} terms",
+    slopes = dphi(x)
+    stiffness = ea * (slopes * w[:, None]).T @ slopes
+    force = (w * _load(load, x)) @ phi(x)
+    with np.errstate(over="ignore", invalid="ignore"):
+        c = _finite(np.linalg.solve(stiffness, force))
+    return BarSolution(coefficients=c, method=f"Galerkin, {n} {basis} terms", length=length,
                        _evaluate=lambda xx: phi(xx) @ c, _strain=lambda xx: dphi(xx) @ c)

@@ -30,12 +30,18 @@ so it does not suffer the cancellation of forming :math:`K q` for a smooth q
 on a fine mesh, and the quotient is second-order in the eigenvector's error:
 refinement to thousands of cubic elements keeps the frequencies to ~1e-9.
 
+The book solves the eigenproblem as the standard one for :math:`M^{-1}K`
+(Eqs. (2.49)-(2.50)); the symmetric generalized form used here keeps the
+symmetry of both matrices, which the solver exploits (real eigenvalues,
+M-orthogonal vectors) and which :math:`M^{-1}K` loses.
+
 References
 ----------
 Ganguli & Panchore (2016), Sections 2.9-2.13, Eqs. (2.28)-(2.50).
 Hodges & Rutkowski (1981); Wright, Smith, Thresher & Wang (1982).
 """
 
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -47,50 +53,89 @@ from .. import _validation as _v
 from ..results import BeamModes
 from . import basis
 
-__all__ = ["ROOTS", "RotatingBeam", "uniform_beam_frequencies"]
+__all__ = ["MAX_ELEMENTS", "MAX_MODES", "MAX_SPEED", "ROOTS", "ElementQuadrature", "RotatingBeam",
+           "uniform_beam_frequencies"]
 
 #: Root conditions: "clamped" (hingeless, w = w' = 0) or "hinged" (articulated, w = 0).
 ROOTS = ("clamped", "hinged")
 DEFAULT_ELEMENTS, DEFAULT_ORDER = 4, 11      # 4 elements of order 11: 40 free degrees of freedom (clamped)
+#: Most elements a beam may have. Measured on five modes at λ = 12: 2000 cubic elements hold 1e-12,
+#: 4000 hold 4e-11, 10 000 only 2e-6 (round-off in the sparse solve grows like h⁻⁴) while assembly and
+#: solve still take ~0.2 s; more elements would only lose digits.
+MAX_ELEMENTS = 10_000
+_MAX_DOF = 40_000        # free degrees of freedom (10 000 elements of order 5, or 400 of order 100)
+#: Most modes one solve returns (every mode of a small, densely solved model is allowed up to this).
+MAX_MODES = 600
+#: Highest nondimensional speed λ = Ω√(m0L⁴/EI0). Blades run at λ ≈ 2-15 (the book's tables stop at 12);
+#: at λ = 1000 the centrifugal stiffness already exceeds the bending one by ~1e6: a string, not a beam.
+MAX_SPEED = 1000.0
+_MAX_PROPERTY = 1e6      # EI/EI0 and m/m0: ratios to reference values, O(1) by construction
+_MAX_POINTS = 100_001    # sampling points of mode shapes
+_MAX_VALUES = 20_000_000  # entries of a shape_values result (160 MB)
 _DENSE_LIMIT = 600
 _G_POINTS = 24
 
 
-def _root(root):
-    if not isinstance(root, str) or root not in ROOTS:
-        raise ValueError(f"root must be one of {', '.join(repr(r) for r in ROOTS)}; got {root!r}")
-    return root
-
-
-def _hub(hub_offset):
-    hub = _v.nonnegative(_v.finite_scalar(hub_offset, "hub_offset"), "hub_offset")
-    if hub >= 1:
-        raise ValueError(f"hub_offset must lie in [0, 1) (it is e/R), got {hub!r}")
-    return hub
-
-
-def _speed(speed):
-    return _v.nonnegative(_v.finite_scalar(speed, "speed"), "speed")
+def _speed(speed, name="speed"):
+    return _v.bounded(speed, name, 0.0, MAX_SPEED,
+                      why="λ = Ω√(m0L⁴/EI0); blades run at 2-15, beyond 1000 the beam is a string")
 
 
 def _property(value, name, stations):
     """A property as a vectorized function of xi; scalars, callables or values at stations."""
     if callable(value):
         def func(xi):
-            out = np.asarray(value(xi), dtype=float)
-            if out.shape != np.shape(xi) or not np.all(np.isfinite(out)) or np.any(out <= 0):
-                raise ValueError(f"{name} must return finite positive values of the shape of its argument")
+            out = _v.callback_output(value, name, xi, shape=np.shape(xi))
+            if np.any(out <= 0) or np.any(out > _MAX_PROPERTY):
+                raise ValueError(f"{name} must return values in (0, {_MAX_PROPERTY:g}] (ratios to the reference "
+                                 f"value), got {_short_range(out)}")
             return out
         return func
     if np.ndim(value) == 0:
         v = _v.positive(_v.finite_scalar(value, name), name)
+    else:
+        v = _v.positive(_v.as_float_array(value, name), name)
+    if np.any(np.asarray(v) > _MAX_PROPERTY):
+        raise ValueError(f"{name} must be at most {_MAX_PROPERTY:g} (a ratio to the reference value: choose the "
+                         f"reference near the blade's own values), got {_short_range(v)}")
+    if np.ndim(v) == 0:
         return lambda xi: np.full(np.shape(xi), v)
-    values = _v.positive(_v.as_float_array(value, name), name)
     if stations is None:
         raise ValueError(f"{name} is an array: give the stations (xi = x/L) where its values apply")
-    if values.shape != stations.shape:
-        raise ValueError(f"{name} has shape {values.shape} but stations has shape {stations.shape}")
-    return lambda xi: np.interp(xi, stations, values)
+    if v.shape != stations.shape:
+        raise ValueError(f"{name} has shape {v.shape} but stations has shape {stations.shape}")
+    return lambda xi: np.interp(xi, stations, v)
+
+
+def _short_range(values):
+    values = np.asarray(values, dtype=float)
+    return f"{values.min():.3g}..{values.max():.3g}" if values.size else "none"
+
+
+@dataclass(frozen=True, eq=False)
+class ElementQuadrature:
+    r"""Gauss points of every element and the shape functions there, in the global coordinate ξ.
+
+    With these an integral over the beam becomes a contraction:
+    :math:`\int_0^1 f(\xi)\,N_a(\xi)\,d\xi \approx \sum_{e,q} w_{eq}\,f(\xi_{eq})\,N_{eqa}`,
+    assembled with :meth:`RotatingBeam.assemble_vector` (or ``assemble_matrix``
+    for products of two shape functions).
+
+    Attributes
+    ----------
+    points : ndarray, shape (n_elements, n_points)
+        ξ at the Gauss points of each element.
+    weights : ndarray, shape (n_elements, n_points)
+        Gauss weights times the Jacobian dξ/dt.
+    values, slopes, curvatures : ndarray, shape (n_elements, n_points, order + 1)
+        The element's shape functions N and their ξ-derivatives N', N'' there.
+    """
+
+    points: np.ndarray
+    weights: np.ndarray
+    values: np.ndarray
+    slopes: np.ndarray
+    curvatures: np.ndarray
 
 
 class RotatingBeam:
@@ -99,19 +144,21 @@ class RotatingBeam:
     Parameters
     ----------
     flexural_stiffness, mass_per_length : float, callable or array_like
-        :math:`EI/EI_0` and :math:`m/m_0`: a constant, a function of
-        :math:`\xi = x/L`, or values at ``stations`` (linearly interpolated).
+        :math:`EI/EI_0` and :math:`m/m_0` in (0, 1e6]: a constant, a function of
+        :math:`\xi = x/L` (called with arrays of points, returning an array of
+        the same shape), or values at ``stations`` (linearly interpolated).
     stations : array_like, optional
         Increasing positions from 0 to 1 for array properties; they become
         element boundaries, so the piecewise-linear data are integrated exactly.
     hub_offset : float
         e/R in [0, 1): hinge offset or root cut-out; the beam spans e..R.
     root : {"clamped", "hinged"}
+        Boundary condition at the root.
     n_elements : int, optional
-        Number of elements (default 4).
+        Number of elements, 1 to :data:`MAX_ELEMENTS` (default 4).
     order : int, optional
-        Polynomial order of the elements, 3 (the book's cubic Hermite) or more
-        (default 11).
+        Polynomial order of the elements, 3 (the book's cubic Hermite) to
+        :data:`~rotorlib.fem.basis.MAX_ORDER` (default 11).
 
     Examples
     --------
@@ -122,17 +169,18 @@ class RotatingBeam:
 
     def __init__(self, flexural_stiffness=1.0, mass_per_length=1.0, *, stations=None, hub_offset=0.0,
                  root="clamped", n_elements=None, order=None):
-        self.root = _root(root)
-        self.hub_offset = _hub(hub_offset)
-        self.order = DEFAULT_ORDER if order is None else _v.positive_int(order, "order")
-        if self.order < 3:
-            raise ValueError(f"order must be at least 3 (the cubic Hermite element), got {order!r}")
-        n_el = DEFAULT_ELEMENTS if n_elements is None else _v.positive_int(n_elements, "n_elements")
+        self.root = _v.choice(root, "root", ROOTS)
+        self.hub_offset = _v.hub_offset(hub_offset)
+        self.order = DEFAULT_ORDER if order is None else basis.checked_order(order)
+        n_el = DEFAULT_ELEMENTS if n_elements is None else _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
         if stations is not None:
             stations = _v.as_float_array(stations, "stations")
             if stations.ndim != 1 or stations.size < 2 or stations[0] != 0 or stations[-1] != 1 \
                     or np.any(np.diff(stations) <= 0):
                 raise ValueError("stations must increase strictly from 0 to 1 (positions x/L)")
+            if stations.size > MAX_ELEMENTS + 1:
+                raise ValueError(f"stations become element boundaries: at most {MAX_ELEMENTS + 1}, "
+                                 f"got {stations.size}")
         self._ei = _property(flexural_stiffness, "flexural_stiffness", stations)
         self._m = _property(mass_per_length, "mass_per_length", stations)
         nodes = np.linspace(0.0, 1.0, n_el + 1)
@@ -141,13 +189,37 @@ class RotatingBeam:
             nodes = np.unique(np.concatenate([stations, nodes]))
             nodes = nodes[np.concatenate([[True], np.diff(nodes) > 1e-9])]
             nodes[-1] = 1.0
+        if nodes.size - 1 > MAX_ELEMENTS:
+            raise ValueError(f"n_elements and stations together make {nodes.size - 1} elements; "
+                             f"at most {MAX_ELEMENTS} are allowed")
+        n_dof = 2 * nodes.size + (nodes.size - 1) * (self.order - 3)
+        if n_dof > _MAX_DOF:
+            raise ValueError(f"n_elements = {nodes.size - 1} of order {self.order} make {n_dof} degrees of freedom; "
+                             f"at most {_MAX_DOF} are allowed (use fewer elements or a lower order)")
         self.nodes = nodes
         self.n_elements = nodes.size - 1
         self._assemble()
 
     @classmethod
     def uniform(cls, *, n_elements=None, order=None, root="clamped", hub_offset=0.0):
-        """A uniform beam (EI = m = 1 in reference units)."""
+        """A uniform beam (EI = m = 1 in reference units).
+
+        Parameters
+        ----------
+        n_elements : int, optional
+            Number of elements, 1 to :data:`MAX_ELEMENTS` (default 4).
+        order : int, optional
+            Polynomial order of the elements, 3 (cubic Hermite) to
+            :data:`~rotorlib.fem.basis.MAX_ORDER` (default 11).
+        root : {"clamped", "hinged"}
+            Boundary condition at the root.
+        hub_offset : float
+            e/R in [0, 1).
+
+        Returns
+        -------
+        RotatingBeam
+        """
         return cls(1.0, 1.0, n_elements=n_elements, order=order, root=root, hub_offset=hub_offset)
 
     # -- assembly ---------------------------------------------------------------------------------
@@ -176,9 +248,11 @@ class RotatingBeam:
         n0 = values[None] * scale[:, None, :]                                 # (E, Q, A)
         n1 = d1[None] * scale[:, None, :] * (2.0 / h)[:, None, None]
         n2 = d2[None] * scale[:, None, :] * ((2.0 / h) ** 2)[:, None, None]
-        self._quad = {"jac": jac, "n0": n0, "n1": n1, "n2": n2, "m": self._m(xq), "ei": self._ei(xq),
-                      "g": self._axial_per_speed2(xq), "x": xq}
-        q = self._quad
+        for array in (xq, jac, n0, n1, n2):
+            array.setflags(write=False)
+        self._quadrature = ElementQuadrature(points=xq, weights=jac, values=n0, slopes=n1, curvatures=n2)
+        self._at_points = {"m": self._m(xq), "ei": self._ei(xq), "g": self._axial_per_speed2(xq)}
+        q = self._at_points
         self._elements = {
             "mass": np.einsum("eq,eqa,eqb->eab", jac * q["m"], n0, n0),
             "bending": np.einsum("eq,eqa,eqb->eab", jac * q["ei"], n2, n2),
@@ -205,61 +279,158 @@ class RotatingBeam:
         full = sparse.coo_matrix((element_matrices.ravel(), (rows, cols)), shape=(self.n_total,) * 2).tocsr()
         return full[self._free][:, self._free]
 
+    def _full(self, vectors):
+        """Free-dof vectors padded with the zero root dofs: shape (n_total, ...)."""
+        full = np.zeros((self.n_total, *vectors.shape[1:]))
+        full[self._free] = vectors
+        return full
+
     def _checked_modes(self, n_modes):
-        n_modes = _v.positive_int(n_modes, "n_modes")
-        if n_modes > self.n_dof:
-            raise ValueError(f"n_modes = {n_modes} exceeds the {self.n_dof} degrees of freedom of this model")
-        return n_modes
+        high = min(self.n_dof, MAX_MODES)
+        return _v.bounded_int(n_modes, "n_modes", 1, high,
+                              why=f"this model has {self.n_dof} degrees of freedom; one solve gives at most "
+                                  f"{MAX_MODES} modes")
 
     @property
     def n_dof(self):
         """int: number of free degrees of freedom."""
         return self._free.size
 
+    @property
+    def quadrature(self):
+        """ElementQuadrature: Gauss points, weights and shape functions of every element (read-only arrays)."""
+        return self._quadrature
+
     # -- matrices -------------------------------------------------------------------------------
     def mass_matrix(self):
-        """Global mass matrix M (sparse CSR, free degrees of freedom)."""
+        """Global mass matrix M (sparse CSR, free degrees of freedom).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (n_dof, n_dof)
+        """
         return self._global["mass"].copy()
 
     def bending_stiffness(self):
-        """Global bending stiffness K1 (sparse CSR)."""
+        """Global bending stiffness K1 (sparse CSR, free degrees of freedom).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (n_dof, n_dof)
+        """
         return self._global["bending"].copy()
 
-    def centrifugal_stiffness(self, speed):
-        """Global centrifugal stiffness K2 at nondimensional speed λ (sparse CSR)."""
+    def centrifugal_stiffness(self, *, speed):
+        r"""Global centrifugal stiffness K2 at nondimensional speed λ (sparse CSR).
+
+        Parameters
+        ----------
+        speed : float
+            :math:`\lambda = \Omega\sqrt{mL^4/EI}`, in [0, :data:`MAX_SPEED`].
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (n_dof, n_dof)
+        """
         return self._global["centrifugal"] * _speed(speed) ** 2
 
-    def stiffness_matrix(self, speed):
-        """K = K1 + K2(λ) (sparse CSR)."""
-        return self._global["bending"] + self.centrifugal_stiffness(speed)
+    def stiffness_matrix(self, *, speed):
+        r"""K = K1 + K2(λ) (sparse CSR).
+
+        Parameters
+        ----------
+        speed : float
+            :math:`\lambda = \Omega\sqrt{mL^4/EI}`, in [0, :data:`MAX_SPEED`].
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (n_dof, n_dof)
+        """
+        return self._global["bending"] + self.centrifugal_stiffness(speed=speed)
+
+    def assemble_matrix(self, element_matrices):
+        """Scatter one matrix per element into the global matrix on the free degrees of freedom.
+
+        Parameters
+        ----------
+        element_matrices : array_like, shape (n_elements, order + 1, order + 1)
+            Element matrices in the local numbering of :attr:`quadrature` (the
+            four Hermite unknowns, then the bubbles).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (n_dof, n_dof)
+        """
+        local = _v.as_float_array(element_matrices, "element_matrices")
+        shape = (self.n_elements, self.order + 1, self.order + 1)
+        if local.shape != shape:
+            raise ValueError(f"element_matrices must have shape {shape} (elements, local dofs, local dofs), "
+                             f"got {local.shape}")
+        return self._scatter(local)
+
+    def assemble_vector(self, element_vectors):
+        """Sum one vector per element into the global vector on the free degrees of freedom.
+
+        Parameters
+        ----------
+        element_vectors : array_like, shape (n_elements, order + 1)
+            Element vectors in the local numbering of :attr:`quadrature`.
+
+        Returns
+        -------
+        ndarray, shape (n_dof,)
+        """
+        local = _v.as_float_array(element_vectors, "element_vectors")
+        shape = (self.n_elements, self.order + 1)
+        if local.shape != shape:
+            raise ValueError(f"element_vectors must have shape {shape} (elements, local dofs), got {local.shape}")
+        full = np.zeros(self.n_total)
+        np.add.at(full, self._dofs, local)
+        return full[self._free]
 
     # -- modes ------------------------------------------------------------------------------------
     def _eigen(self, speed, n_modes):
         if self.n_dof <= _DENSE_LIMIT:
+            # shift-invert in dense form, M v = μ (K + M) v with μ = 1/(λ + 1): the lowest modes are the
+            # largest μ, resolved relative to themselves; eigh(K, M) resolves them relative to the highest
+            # mode, and loses up to ~1e-5 on high-order meshes (8 elements of order 60, measured)
             d = self._dense
             k = d["bending"] + speed**2 * d["centrifugal"]
-            _, vecs = eigh(k, d["mass"], subset_by_index=[0, n_modes - 1])
+            n = self.n_dof
+            _, vecs = eigh(d["mass"], k + d["mass"], subset_by_index=[n - n_modes, n - 1])
         else:
-            k, m = self.stiffness_matrix(speed), self._global["mass"]
+            k, m = self.stiffness_matrix(speed=speed), self._global["mass"]
             _, vecs = eigsh(k.tocsc(), k=n_modes, M=m.tocsc(), sigma=-1.0, which="LM")
         return self._rayleigh(vecs, speed), vecs
 
     def _rayleigh(self, vecs, speed):
         """Eigenvalues as Rayleigh quotients, energies summed from Gauss-point values."""
-        full = np.zeros((self.n_total, vecs.shape[1]))
-        full[self._free] = vecs
-        local = full[self._dofs]                                         # (E, A, n)
-        q = self._quad
-        w0 = np.einsum("eqa,ean->eqn", q["n0"], local)
-        w1 = np.einsum("eqa,ean->eqn", q["n1"], local)
-        w2 = np.einsum("eqa,ean->eqn", q["n2"], local)
-        strain = np.einsum("eq,eqn->n", q["jac"] * q["ei"], w2**2) \
-            + speed**2 * np.einsum("eq,eqn->n", q["jac"] * q["g"], w1**2)
-        kinetic = np.einsum("eq,eqn->n", q["jac"] * q["m"], w0**2)
+        local = self._full(vecs)[self._dofs]                              # (E, A, n)
+        q, at = self._quadrature, self._at_points
+        w0 = np.einsum("eqa,ean->eqn", q.values, local)
+        w1 = np.einsum("eqa,ean->eqn", q.slopes, local)
+        w2 = np.einsum("eqa,ean->eqn", q.curvatures, local)
+        strain = np.einsum("eq,eqn->n", q.weights * at["ei"], w2**2) \
+            + speed**2 * np.einsum("eq,eqn->n", q.weights * at["g"], w1**2)
+        kinetic = np.einsum("eq,eqn->n", q.weights * at["m"], w0**2)
         return strain / kinetic
 
     def frequencies(self, speed, n_modes=5):
-        """ω̄ of the first ``n_modes`` modes at speed λ, ascending (no mode shapes: faster)."""
+        r"""ω̄ of the first ``n_modes`` modes at speed λ, ascending (no mode shapes: faster).
+
+        Parameters
+        ----------
+        speed : float
+            :math:`\lambda = \Omega\sqrt{mL^4/EI}`, in [0, :data:`MAX_SPEED`].
+        n_modes : int
+            Number of modes, at most the number of free degrees of freedom
+            (and :data:`MAX_MODES`).
+
+        Returns
+        -------
+        ndarray, shape (n_modes,)
+            ω̄ = ω√(m0L⁴/EI0), ascending.
+        """
         speed = _speed(speed)
         n_modes = self._checked_modes(n_modes)
         lam, _ = self._eigen(speed, n_modes)
@@ -268,49 +439,94 @@ class RotatingBeam:
     def modes(self, speed, n_modes=5, *, points=201):
         r"""Natural frequencies and mode shapes at nondimensional speed λ.
 
+        Parameters
+        ----------
+        speed : float
+            :math:`\lambda = \Omega\sqrt{mL^4/EI}`, in [0, :data:`MAX_SPEED`].
+        n_modes : int
+            Number of modes, at most the number of free degrees of freedom
+            (and :data:`MAX_MODES`).
+        points : int
+            Number of equally spaced ξ points on [0, 1] at which the shapes are
+            sampled, 2 to 100 001.
+
         Returns
         -------
         BeamModes
-            ``.frequencies`` (ω̄, ascending), ``.per_rev`` (ω̄/λ), ``.x`` (ξ grid)
-            and ``.shapes`` (one column per mode, unit maximum, positive tip).
+            ``.frequencies`` (ω̄, ascending), ``.per_rev`` (ω̄/λ; inf at λ = 0),
+            ``.x`` (ξ grid) and ``.shapes`` (one column per mode, unit maximum,
+            positive tip).
         """
         speed = _speed(speed)
         n_modes = self._checked_modes(n_modes)
+        x = np.linspace(0.0, 1.0, _v.bounded_int(points, "points", 2, _MAX_POINTS))
+        if x.size * n_modes > _MAX_VALUES:
+            raise ValueError(f"points × n_modes = {x.size * n_modes} values; at most {_MAX_VALUES} are allowed")
         lam, vecs = self._eigen(speed, n_modes)
         order = np.argsort(lam)
         lam, vecs = lam[order], vecs[:, order]
-        x = np.linspace(0.0, 1.0, _v.positive_int(points, "points"))
-        shapes = self.shape_values(vecs, x)
+        shapes = self._sample(vecs, x, 0)
         big = np.abs(shapes).max(axis=0)
         sign = np.where(np.abs(shapes[-1]) > 1e-8 * big, np.sign(shapes[-1]), 1.0)
         shapes = shapes * (sign / big)
         freqs = np.sqrt(np.maximum(lam, 0.0))
-        with np.errstate(over="ignore"):  # a denormal speed gives inf per rev, as 0 does
+        with np.errstate(over="ignore", divide="ignore"):  # ω/Ω is infinite at rest: λ = 0 (or denormal)
             per_rev = freqs / speed if speed > 0 else np.full_like(freqs, np.inf)
         return BeamModes(speed=speed, frequencies=freqs, per_rev=per_rev, x=x, shapes=shapes,
                          vectors=vecs * (sign / big))
 
-    def shape_values(self, vectors, x, derivative=0):
-        """Deflection (or a ξ-derivative) of free-dof vectors at positions ``x`` in [0, 1]."""
-        x = np.asarray(x, dtype=float)
-        full = np.zeros((self.n_total, *vectors.shape[1:]))
-        full[self._free] = vectors
+    def shape_values(self, vectors, x, *, derivative=0):
+        """Deflection (or a ξ-derivative) of free-dof vectors at positions ``x`` in [0, 1].
+
+        Parameters
+        ----------
+        vectors : array_like, shape (n_dof,) or (n_dof, n)
+            Values of the free degrees of freedom, one column per vector
+            (e.g. ``BeamModes.vectors``).
+        x : float or array_like
+            Positions ξ = x/L, each in [0, 1].
+        derivative : int
+            0 for the deflection, 1 for the slope, 2 for the curvature, 3 for
+            its derivative (all per ξ).
+
+        Returns
+        -------
+        ndarray, shape ``np.shape(x) + np.shape(vectors)[1:]``
+        """
+        vectors = _v.as_float_array(vectors, "vectors")
+        if vectors.ndim not in (1, 2) or vectors.shape[0] != self.n_dof:
+            raise ValueError(f"vectors must have shape ({self.n_dof},) or ({self.n_dof}, n) (the free degrees of "
+                             f"freedom), got {vectors.shape}")
+        x = np.asarray(_v.unit_interval(x, "x"), dtype=float)
+        derivative = _v.bounded_int(derivative, "derivative", 0, 3)
+        count = x.size * (vectors.shape[1] if vectors.ndim == 2 else 1)
+        if count > _MAX_VALUES:
+            raise ValueError(f"x and vectors would give {count} values; at most {_MAX_VALUES} are allowed")
+        out = self._sample(vectors.reshape(self.n_dof, -1), x.ravel(), derivative)
+        return out.reshape(x.shape + vectors.shape[1:])
+
+    def _sample(self, vectors, x, derivative):
+        """(n_x, n) values at 1-D positions x of (n_dof, n) vectors, through a sparse evaluation matrix."""
         e = np.clip(np.searchsorted(self.nodes, x, side="right") - 1, 0, self.n_elements - 1)
         h = np.diff(self.nodes)[e]
-        t = 2.0 * (x - self.nodes[e]) / h - 1.0
+        t = np.clip(2.0 * (x - self.nodes[e]) / h - 1.0, -1.0, 1.0)
         vals = basis.evaluate(self.order, t, derivative) * (2.0 / h[:, None]) ** derivative
         vals[:, [1, 3]] *= 0.5 * h[:, None]
-        return np.einsum("xa,xan->xn", vals, full[self._dofs[e]])
+        rows = np.repeat(np.arange(x.size), self.order + 1)
+        evaluation = sparse.csr_matrix((vals.ravel(), (rows, self._dofs[e].ravel())), shape=(x.size, self.n_total))
+        return evaluation @ self._full(vectors)
 
 
-def uniform_beam_frequencies(speed, n_modes=5, *, n_elements=None, root="clamped", hub_offset=0.0):
+def uniform_beam_frequencies(*, speed, n_modes=5, n_elements=None, root="clamped", hub_offset=0.0):
     r"""Nondimensional frequencies :math:`\bar\omega = \omega\sqrt{mL^4/EI}` of a uniform rotating beam.
 
     Parameters
     ----------
     speed : float or array_like
-        :math:`\lambda = \Omega\sqrt{mL^4/EI} \ge 0`; an array gives one row per speed.
+        :math:`\lambda = \Omega\sqrt{mL^4/EI}`, in [0, :data:`MAX_SPEED`]; a
+        1-D array gives one row per speed.
     n_modes : int
+        Number of modes.
     n_elements : int, optional
         None (default) picks the accurate default discretization (4 elements of
         order 11: better than 1e-9 on five modes for λ ≤ 12); an integer uses
@@ -326,19 +542,22 @@ def uniform_beam_frequencies(speed, n_modes=5, *, n_elements=None, root="clamped
 
     Examples
     --------
-    >>> [round(float(w), 4) for w in uniform_beam_frequencies(12.0, 3)]
+    >>> [round(float(w), 4) for w in uniform_beam_frequencies(speed=12.0, n_modes=3)]
     [13.1702, 37.6031, 79.6145]
     """
-    speeds = _v.nonnegative(_v.as_float_array(speed, "speed"), "speed")
-    if np.ndim(speeds) > 1:
-        raise ValueError(f"speed must be a scalar or a 1-D array, got shape {np.shape(speeds)}")
-    root, hub = _root(root), _hub(hub_offset)
+    speeds = _v.as_float_array(speed, "speed")
+    if speeds.ndim > 1:
+        raise ValueError(f"speed must be a scalar or a 1-D array, got shape {speeds.shape}")
+    if speeds.size:
+        _speed(speeds.min()), _speed(speeds.max())
+    root, hub = _v.choice(root, "root", ROOTS), _v.hub_offset(hub_offset)
     if n_elements is None:
         beam = _uniform_model(DEFAULT_ELEMENTS, DEFAULT_ORDER, root, hub)
     else:
-        beam = _uniform_model(_v.positive_int(n_elements, "n_elements"), 3, root, hub)
-    out = np.array([beam.frequencies(float(s), n_modes) for s in np.atleast_1d(speeds)])
-    return out[0] if np.ndim(speeds) == 0 else out
+        beam = _uniform_model(_v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS), 3, root, hub)
+    n_modes = beam._checked_modes(n_modes)
+    out = np.array([beam.frequencies(float(s), n_modes) for s in np.atleast_1d(speeds)]).reshape(-1, n_modes)
+    return out[0] if speeds.ndim == 0 else out
 
 
 @lru_cache(maxsize=16)

@@ -12,36 +12,52 @@ from scipy.optimize import linear_sum_assignment
 
 from .. import _validation as _v
 from ..results import CampbellDiagram
+from .beam import RotatingBeam, _speed
 
 __all__ = ["campbell"]
 
 
-def campbell(beam, speeds, n_modes=5):
-    """Frequencies of ``beam`` at each of ``speeds``, tracked mode by mode.
+def campbell(beam, *, speeds, n_modes=5):
+    r"""Frequencies of ``beam`` at each of ``speeds``, tracked mode by mode.
 
     Parameters
     ----------
     beam : RotatingBeam
+        The blade model.
     speeds : array_like, shape (n_speeds,)
-        Increasing nondimensional speeds λ ≥ 0.
+        At least two increasing nondimensional speeds :math:`\lambda = \Omega\sqrt{m_0L^4/EI_0}`,
+        each in [0, :data:`~rotorlib.fem.beam.MAX_SPEED`]. Steps small enough
+        for the shapes to change little from one speed to the next keep the
+        tracking reliable (``correlation`` reports it).
     n_modes : int
         Modes to track (two more are computed to follow modes that swap order).
 
     Returns
     -------
     CampbellDiagram
-        ``.frequencies`` (n_speeds, n_modes) of ω̄; ``.plot(harmonics=...)``.
+        ``.frequencies`` (n_speeds, n_modes) of ω̄; ``.correlation``;
+        ``.plot(harmonics=...)``.
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Section 5.2, Fig. 5.1.
 
     Examples
     --------
     >>> from rotorlib.fem import RotatingBeam
-    >>> c = campbell(RotatingBeam.uniform(), [0.0, 6.0, 12.0], 2)
+    >>> c = campbell(RotatingBeam.uniform(), speeds=[0.0, 6.0, 12.0], n_modes=2)
     >>> [round(float(w), 4) for w in c.frequencies[-1]]
     [13.1702, 37.6031]
     """
-    speeds = _v.nonnegative(_v.as_float_array(speeds, "speeds"), "speeds")
-    if speeds.ndim != 1 or speeds.size < 2 or np.any(np.diff(speeds) <= 0):
+    if not isinstance(beam, RotatingBeam):
+        raise TypeError(f"beam must be a RotatingBeam, got {type(beam).__name__}")
+    speeds = _v.as_float_array(speeds, "speeds")
+    if speeds.ndim != 1 or speeds.size < 2:
+        raise ValueError(f"speeds must be a 1-D array of at least two increasing speeds, got shape {speeds.shape}")
+    if np.any(np.diff(speeds) <= 0):
         raise ValueError("speeds must be an increasing 1-D array of at least two speeds")
+    for s in speeds[[0, -1]]:
+        _speed(s, "speeds")
     n_modes = beam._checked_modes(n_modes)
     n_calc = min(n_modes + 2, beam.n_dof)
     mass = beam.mass_matrix()
