@@ -12,10 +12,12 @@ import numpy as np
 
 __all__ = [
     "MAX_ADVANCE_RATIO",
+    "MAX_BEAM_SPEED",
     "advance_ratio",
     "angle",
     "angles",
     "as_float_array",
+    "beam_speed",
     "boolean",
     "bounded",
     "bounded_array",
@@ -287,3 +289,13 @@ def harmonics(value, name="harmonics", *, most=1000):
     if np.any(array != np.round(array)) or np.any(array < 1) or np.any(array > most):
         raise ValueError(f"{name} must be integers from 1 to {most}, got {_describe(value)}")
     return [int(n) for n in array]
+
+
+#: Highest nondimensional rotor speed λ = Ω√(m0L⁴/EI0) of a beam model. Blades run at λ ≈ 2-15 (the book's
+#: tables stop at 12); at λ = 1000 the centrifugal stiffness already exceeds the bending one by ~1e6: a string.
+MAX_BEAM_SPEED = 1000.0
+
+
+def beam_speed(value, name="speed"):
+    """λ = Ω√(m0L⁴/EI0) in [0, MAX_BEAM_SPEED], the rotor speed of a beam model."""
+    return bounded(value, name, 0.0, MAX_BEAM_SPEED, why="blades run at 2-15; beyond 1000 the beam is a string")

@@ -39,7 +39,7 @@ import numpy as np
 
 from .. import _validation as _v
 from ..aero import BladeForcing
-from .beam import RotatingBeam, _speed
+from .beam import RotatingBeam
 
 __all__ = ["AeroMatrices", "ReducedRotorModel", "aero_matrices", "aero_scale", "reduce"]
 
@@ -90,7 +90,7 @@ def aero_scale(*, lock_number, speed, hub_offset=0.0):
     4.0
     """
     gamma = _v.bounded(lock_number, "lock_number", 0.0, MAX_LOCK_NUMBER, why="real blades: 2-15")
-    lam = _speed(speed)
+    lam = _v.beam_speed(speed)
     h = _v.hub_offset(hub_offset)
     return gamma * lam * lam * (1.0 - h**3) / (6.0 * (1.0 - h))
 
@@ -230,7 +230,7 @@ def reduce(beam, forcing, *, speed, n_modes, scale):
     Ganguli & Panchore (2016), Section 2.14, Eqs. (2.58)-(2.61).
     """
     _beam_and_forcing(beam, forcing)
-    speed = _speed(speed)
+    speed = _v.beam_speed(speed)
     scale = _v.bounded(scale, "scale", 0.0, MAX_SCALE, why="aero_scale never exceeds 5e7")
     phi = beam.modes(speed, n_modes, points=2).vectors
     mats = aero_matrices(beam, forcing)

@@ -66,19 +66,13 @@ MAX_ELEMENTS = 10_000
 _MAX_DOF = 40_000        # free degrees of freedom (10 000 elements of order 5, or 400 of order 100)
 #: Most modes one solve returns (every mode of a small, densely solved model is allowed up to this).
 MAX_MODES = 600
-#: Highest nondimensional speed λ = Ω√(m0L⁴/EI0). Blades run at λ ≈ 2-15 (the book's tables stop at 12);
-#: at λ = 1000 the centrifugal stiffness already exceeds the bending one by ~1e6: a string, not a beam.
-MAX_SPEED = 1000.0
+#: Highest nondimensional speed λ = Ω√(m0L⁴/EI0) (see :data:`rotorlib._validation.MAX_BEAM_SPEED`).
+MAX_SPEED = _v.MAX_BEAM_SPEED
 _MAX_PROPERTY = 1e6      # EI/EI0 and m/m0: ratios to reference values, O(1) by construction
 _MAX_POINTS = 100_001    # sampling points of mode shapes
 _MAX_VALUES = 20_000_000  # entries of a shape_values result (160 MB)
 _DENSE_LIMIT = 600
 _G_POINTS = 24
-
-
-def _speed(speed, name="speed"):
-    return _v.bounded(speed, name, 0.0, MAX_SPEED,
-                      why="λ = Ω√(m0L⁴/EI0); blades run at 2-15, beyond 1000 the beam is a string")
 
 
 def _property(value, name, stations):
@@ -332,7 +326,7 @@ class RotatingBeam:
         -------
         scipy.sparse.csr_matrix, shape (n_dof, n_dof)
         """
-        return self._global["centrifugal"] * _speed(speed) ** 2
+        return self._global["centrifugal"] * _v.beam_speed(speed) ** 2
 
     def stiffness_matrix(self, *, speed):
         r"""K = K1 + K2(λ) (sparse CSR).
@@ -431,7 +425,7 @@ class RotatingBeam:
         ndarray, shape (n_modes,)
             ω̄ = ω√(m0L⁴/EI0), ascending.
         """
-        speed = _speed(speed)
+        speed = _v.beam_speed(speed)
         n_modes = self._checked_modes(n_modes)
         lam, _ = self._eigen(speed, n_modes)
         return np.sqrt(np.maximum(np.sort(lam), 0.0))
@@ -457,7 +451,7 @@ class RotatingBeam:
             ``.x`` (ξ grid) and ``.shapes`` (one column per mode, unit maximum,
             positive tip).
         """
-        speed = _speed(speed)
+        speed = _v.beam_speed(speed)
         n_modes = self._checked_modes(n_modes)
         x = np.linspace(0.0, 1.0, _v.bounded_int(points, "points", 2, _MAX_POINTS))
         if x.size * n_modes > _MAX_VALUES:
@@ -549,7 +543,7 @@ def uniform_beam_frequencies(*, speed, n_modes=5, n_elements=None, root="clamped
     if speeds.ndim > 1:
         raise ValueError(f"speed must be a scalar or a 1-D array, got shape {speeds.shape}")
     if speeds.size:
-        _speed(speeds.min()), _speed(speeds.max())
+        _v.beam_speed(speeds.min()), _v.beam_speed(speeds.max())
     root, hub = _v.choice(root, "root", ROOTS), _v.hub_offset(hub_offset)
     if n_elements is None:
         beam = _uniform_model(DEFAULT_ELEMENTS, DEFAULT_ORDER, root, hub)

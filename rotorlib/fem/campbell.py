@@ -12,7 +12,7 @@ from scipy.optimize import linear_sum_assignment
 
 from .. import _validation as _v
 from ..results import CampbellDiagram
-from .beam import RotatingBeam, _speed
+from .beam import MAX_MODES, RotatingBeam
 
 __all__ = ["campbell"]
 
@@ -57,8 +57,9 @@ def campbell(beam, *, speeds, n_modes=5):
     if np.any(np.diff(speeds) <= 0):
         raise ValueError("speeds must be an increasing 1-D array of at least two speeds")
     for s in speeds[[0, -1]]:
-        _speed(s, "speeds")
-    n_modes = beam._checked_modes(n_modes)
+        _v.beam_speed(s, "speeds")
+    n_modes = _v.bounded_int(n_modes, "n_modes", 1, min(beam.n_dof, MAX_MODES),
+                             why=f"the beam has {beam.n_dof} degrees of freedom")
     n_calc = min(n_modes + 2, beam.n_dof)
     mass = beam.mass_matrix()
     freqs = np.empty((speeds.size, n_modes))
