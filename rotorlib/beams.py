@@ -56,14 +56,20 @@ def _boundary(boundary):
     return boundary
 
 
+def _sech(x):
+    """sech x = 2e^{-x}/(1 + e^{-2x}) for x >= 0: cosh x would overflow past x = 710."""
+    e = np.exp(-x)
+    return 2.0 * e / (1.0 + e * e)
+
+
 def _characteristic(boundary):
     """Bounded characteristic function f(x) of x = βL and the bracket of root n (1-based)."""
     if boundary == "pinned-pinned":
         return None, None
     if boundary == "clamped-free":  # 1 + cos x cosh x = 0
-        return (lambda x: np.cos(x) + 1.0 / np.cosh(x)), (lambda n: ((n - 1) * np.pi, n * np.pi))
+        return (lambda x: np.cos(x) + _sech(x)), (lambda n: ((n - 1) * np.pi, n * np.pi))
     if boundary in ("free-free", "clamped-clamped"):  # cos x cosh x = 1, x = 0 excluded
-        return (lambda x: np.cos(x) - 1.0 / np.cosh(x)), (lambda n: (n * np.pi, (n + 1) * np.pi))
+        return (lambda x: np.cos(x) - _sech(x)), (lambda n: (n * np.pi, (n + 1) * np.pi))
     # pinned-free, clamped-pinned: tan x = tanh x, x = 0 excluded
     return (lambda x: np.sin(x) - np.cos(x) * np.tanh(x)), (lambda n: (n * np.pi, (n + 0.5) * np.pi))
 

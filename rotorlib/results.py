@@ -51,12 +51,13 @@ def fourier_series(psi, mean, cos, sin, derivative=0):
         raise ValueError(f"derivative must be 0, 1 or 2 (an int), got {derivative!r}")
     n = np.arange(1, cos.size + 1)
     phase = np.multiply.outer(psi, n)
-    if derivative == 0:
-        value = mean + np.cos(phase) @ cos + np.sin(phase) @ sin
-    elif derivative == 1:
-        value = (-np.sin(phase) * n) @ cos + (np.cos(phase) * n) @ sin
-    else:
-        value = (-np.cos(phase) * n**2) @ cos + (-np.sin(phase) * n**2) @ sin
+    with np.errstate(over="ignore", invalid="ignore"):  # refused below, by name
+        if derivative == 0:
+            value = mean + np.cos(phase) @ cos + np.sin(phase) @ sin
+        elif derivative == 1:
+            value = (-np.sin(phase) * n) @ cos + (np.cos(phase) * n) @ sin
+        else:
+            value = (-np.cos(phase) * n**2) @ cos + (-np.sin(phase) * n**2) @ sin
     if not np.all(np.isfinite(value)):
         raise ValueError("the series overflows the float range: its coefficients (mean, cos, sin) are too large")
     return value

@@ -62,9 +62,20 @@ def test_bad_input_is_named(func, args, overrides, error, text):
     assert text in str(info.value)
 
 
-def test_physics_arguments_are_keyword_only():
-    with pytest.raises(TypeError):
-        vib.free_response([0.0, 1.0], 2.0)  # natural_frequency passed positionally
+@pytest.mark.parametrize("call", [
+    lambda: vib.free_response([0.0, 1.0], 2.0),
+    lambda: vib.amplification_factor(1.0, 0.1),
+    lambda: vib.phase_angle(1.0, 0.1),
+    lambda: vib.peak_amplification(0.1),
+    lambda: vib.damping_regime(0.1),
+    lambda: vib.frequency_response([1.0], 0.1),
+    lambda: vib.two_dof_frequencies(1.0, 1.0, 1.0, 1.0),
+    lambda: vib.two_dof_matrices(1.0, 1.0, 1.0, 1.0),
+    lambda: vib.modal_analysis(np.eye(2), np.eye(2)),
+])
+def test_physics_arguments_are_keyword_only(call):
+    with pytest.raises(TypeError, match="positional argument"):
+        call()
 
 
 def test_widgets_bad_input():

@@ -121,9 +121,41 @@ def test_pinned_pinned_is_a_sine():
         np.sqrt(2) * np.sin(3 * np.pi * x / 2.0), abs=1e-13)
 
 
-def test_natural_frequencies_scale():
+def test_natural_frequencies_against_published_values_and_scaling():
+    # Blevins (1979) Table 8-1 gives (beta L)^2 = 3.51602, 22.0345 for the cantilever (6 digits, hence 2e-6);
+    # with EI = 2, m = 0.5, L = 3 the factor sqrt(EI/(m L^4)) is 2/9 exactly
     w = beams.natural_frequencies("clamped-free", 2, flexural_stiffness=2.0, mass_per_length=0.5, length=3.0)
-    assert w == pytest.approx(beams.characteristic_roots("clamped-free", 2) ** 2 * np.sqrt(2.0 / (0.5 * 81.0)))
+    assert w == pytest.approx(np.array([3.51602, 22.0345]) * 2.0 / 9.0, rel=2e-6)
+
+    # the laws that define the scaling: omega ~ L^-2, ~ EI^(1/2), ~ m^(-1/2) (exact, to round-off)
+    def base(ei=1.0, m=1.0, length=1.0):
+        return beams.natural_frequencies("free-free", 3, flexural_stiffness=ei, mass_per_length=m, length=length)
+
+    assert base(length=2.0) == pytest.approx(base() / 4.0, rel=1e-14)
+    assert base(ei=9.0) == pytest.approx(base() * 3.0, rel=1e-14)
+    assert base(m=4.0) == pytest.approx(base() / 2.0, rel=1e-14)
+    # a length of 1e-200 m would need L^4 = 1e-800 in the textbook form; the frequencies themselves are 1e400: refused
+    with pytest.raises(ValueError, match=r"flexural_stiffness=.*length="):
+        base(length=1e-200)
+    assert np.all(np.isfinite(base(length=1e-100)))   # L^4 underflows but (beta/L)^2 does not
+
+
+@pytest.mark.parametrize("boundary", ["clamped-free", "free-free", "pinned-free"])
+def test_high_mode_is_normalized_and_meets_its_end_conditions(boundary):
+    # mode 2000 (beta L ~ 6300): the closed-form normalization against a composite Gauss rule, 20 points on each
+    # of 2000 panels (a panel spans half a wavelength; the 20-point rule is then exact to far below 1e-12)
+    mode = 2000
+    nodes, weights = np.polynomial.legendre.leggauss(20)
+    edges = np.linspace(0.0, 1.0, 2001)
+    half = 0.5 * np.diff(edges)[:, None]
+    x = (edges[:-1, None] + half * (nodes + 1.0)).ravel()
+    phi = beams.mode_shape(boundary, mode, x, length=1.0)
+    assert np.dot((half * weights).ravel(), phi**2) == pytest.approx(1.0, abs=1e-10)
+    left, right = boundary.split("-")
+    lam = beams.characteristic_roots(boundary, mode)[-1]
+    for end, x in ((left, 0.0), (right, 1.0)):
+        for k in CONDITIONS[end]:
+            assert abs(beams.mode_shape(boundary, mode, x, length=1.0, derivative=k) / lam**k) < 1e-9
 
 
 def test_bad_input():

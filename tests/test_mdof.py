@@ -36,6 +36,25 @@ def test_two_dof_frequencies_stay_accurate_when_far_apart():
     assert w**2 == pytest.approx(lam, rel=1e-9)
 
 
+def test_two_dof_limits_of_huge_ratios():
+    # k1 -> inf clamps mass 1: the low mode tends to mass 2 on k2 alone (w1^2 -> k2/m2, error O(k2/k1)) and the
+    # high one to mass 1 on k1 (w2^2 -> k1/m1); no intermediate square may overflow
+    w = vib.two_dof_frequencies(m1=1.0, m2=2.0, k1=1e300, k2=3.0)
+    assert w**2 == pytest.approx([1.5, 1e300], rel=1e-12)
+    with pytest.raises(ValueError, match=r"m1=.*k2="):
+        vib.two_dof_frequencies(m1=1e-320, m2=1.0, k1=1e10, k2=1.0)
+
+
+def test_harmonic_response_far_above_resonance():
+    # X -> -M^{-1} F / w^2 as w -> inf (the masses respond as free masses); at w = 1e155 the naive K - w^2 M
+    # overflows. Relative error O(|K| / (m w^2)) plus the denormal rounding of 5e-311 (~1e-13)
+    x = vib.harmonic_response(1e155, mass=np.diag([2.0, 1.0]), stiffness=[[3.0, -1.0], [-1.0, 1.0]],
+                              force=[1.0, 0.0])
+    assert x.shape == (1, 2)
+    assert x[0, 0].real == pytest.approx(-0.5e-310, rel=1e-9)
+    assert x[0, 1] == 0.0   # O(w^-4): below the smallest float
+
+
 def test_mode_ratios_eq_1_26():
     # r = C1/C2 = k2 / (k1 + k2 - m1 w^2) = (k2 - m2 w^2) / k2, Eqs. (1.26)-(1.27)
     m1, m2, k1, k2 = 2.0, 1.0, 3.0, 1.5
@@ -142,8 +161,13 @@ def test_pendulum_period_and_linear_limit():
     assert vib.pendulum_period(length=length, amplitude=th) == pytest.approx(series, rel=1e-7)
     period = vib.pendulum_period(length=length, amplitude=2.0)
     assert vib.pendulum_response([period], length=length, amplitude=2.0)[0] == pytest.approx(2.0, abs=1e-12)
-    lin = vib.pendulum_response([0.0, 1.0], length=length, amplitude=0.1, linear=True)
-    assert lin == pytest.approx([0.1, 0.1 * np.cos(w0)])
+    t = np.linspace(0.0, 5.0, 51)
+    lin = vib.pendulum_response(t, length=length, amplitude=0.1, linear=True)
+    sol = solve_ivp(lambda tt, y: [y[1], -w0**2 * y[0]], (0, 5), [0.1, 0.0], t_eval=t, method="DOP853",
+                    rtol=1e-12, atol=1e-14)  # the linearized equation, integrated (accurate to ~1e-12 here)
+    assert np.max(np.abs(lin - sol.y[0])) < 1e-10
+    with pytest.raises(TypeError, match="linear must be True or False"):
+        vib.pendulum_response(t, length=length, amplitude=0.1, linear="False")
     assert vib.pendulum_response([0.3], length=length, amplitude=-0.5)[0] == pytest.approx(
         -vib.pendulum_response([0.3], length=length, amplitude=0.5)[0])
 

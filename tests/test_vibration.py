@@ -93,14 +93,15 @@ def test_undamped_near_resonance_is_smooth():
     assert diffs[0] / diffs[1] == pytest.approx(100.0, rel=1e-3)
 
 
-def test_steady_state_amplitude_and_phase():
-    # long after the transient, x = x_s D sin(wt - phi)
+def test_steady_state_amplitude_and_phase_match_the_ode():
+    # long after the transient the ODE itself (DOP853, rtol 1e-12) must settle on x_s D sin(wt - phi)
     zeta, beta = 0.25, 1.4
-    t = np.linspace(60.0, 62.0, 201)  # e^{-zeta wn t} < 1e-19
-    x = vib.forced_response(t, natural_frequency=WN, stiffness=1.0, force_amplitude=1.0,
-                            forcing_frequency=beta * WN, damping_ratio=zeta, x0=1.0, v0=1.0)
-    d, phi = vib.amplification_factor(beta, damping_ratio=zeta), vib.phase_angle(beta, damping_ratio=zeta)
-    assert np.max(np.abs(x - d * np.sin(beta * WN * t - phi))) < 1e-13
+    t = np.linspace(0.0, 45.0, 4501)  # e^{-zeta wn t} = e^{-33.75} ~ 2e-15 at the end
+    ref = ode_reference(t, WN, zeta, 0.0, 0.0, xs=1.0, w=beta * WN)
+    d = vib.amplification_factor(beta, damping_ratio=zeta)
+    phi = vib.phase_angle(beta, damping_ratio=zeta)
+    late = t > 42.0
+    assert np.max(np.abs(ref[late] - d * np.sin(beta * WN * t[late] - phi))) < 1e-9
 
 
 def test_amplification_factor_closed_form_values():
@@ -128,12 +129,14 @@ def test_broadcasting():
 
 @settings(max_examples=200, deadline=None)
 @given(beta=st.floats(0.0, 50.0), zeta=st.floats(1e-3, 5.0))
-def test_amplitude_phase_recover_the_particular_solution(beta, zeta):
-    # D cos(phi) = (1 - beta^2) D^2 and D sin(phi) = 2 zeta beta D^2 (Eq. 1.20 = 1.21)
+def test_amplitude_and_phase_are_the_transfer_function(beta, zeta):
+    # independent route (complex arithmetic): x_p = Im(H e^{i w t}) x_s with H = 1/(1 - beta^2 + 2 i zeta beta),
+    # so D = |H| and phi = -arg H (Rao 2004, Sec. 3.4); both to a few ulps of complex division
+    h = 1.0 / complex(1.0 - beta * beta, 2.0 * zeta * beta)
     d, phi = vib.amplification_factor(beta, damping_ratio=zeta), vib.phase_angle(beta, damping_ratio=zeta)
     assert 0.0 <= phi <= np.pi
-    assert d * np.cos(phi) == pytest.approx((1 - beta**2) * d * d, rel=1e-9, abs=1e-12)
-    assert d * np.sin(phi) == pytest.approx(2 * zeta * beta * d * d, rel=1e-9, abs=1e-12)
+    assert d == pytest.approx(abs(h), rel=1e-12)
+    assert phi == pytest.approx(-np.angle(h), rel=1e-9, abs=1e-15)
 
 
 @settings(max_examples=100, deadline=None)
@@ -165,11 +168,34 @@ def test_damping_regime():
         "undamped", "underdamped", "critically damped", "overdamped"]
 
 
+def test_huge_inputs_give_the_physical_limits():
+    # each limit is exact to the digits shown: heavy damping freezes the mass where it starts (x -> x0), a forcing
+    # far above resonance leaves only the free response, and D -> 0 and phi -> pi as beta -> inf
+    x = vib.free_response([0.0, 1.0, 5.0], natural_frequency=2.0, damping_ratio=1e200, x0=0.7)
+    assert x == pytest.approx([0.7, 0.7, 0.7], rel=1e-12)
+    free = vib.free_response(T, natural_frequency=WN, damping_ratio=0.1, x0=0.3)
+    forced = vib.forced_response(T, natural_frequency=WN, stiffness=1.0, force_amplitude=1.0,
+                                 forcing_frequency=1e200, damping_ratio=0.1, x0=0.3)
+    assert np.max(np.abs(forced - free)) < 1e-15
+    assert vib.amplification_factor(1e200, damping_ratio=0.3) == 0.0
+    assert vib.phase_angle(1e200, damping_ratio=0.3) == pytest.approx(np.pi, rel=1e-15)
+    assert vib.phase_angle(1e-310, damping_ratio=0.3) == pytest.approx(0.0, abs=1e-300)
+
+
+def test_out_of_range_products_are_refused_by_name():
+    with pytest.raises(ValueError, match=r"natural_frequency=.*damping_ratio"):
+        vib.free_response([0.0, 1.0], natural_frequency=1e300, damping_ratio=1e300, x0=1.0)
+    with pytest.raises(ValueError, match=r"stiffness=.*force_amplitude"):
+        vib.forced_response([0.0, 1.0], natural_frequency=1.0, stiffness=1e-320, force_amplitude=1e10,
+                            forcing_frequency=0.5)
+
+
 def test_frequency_response_result_and_plot():
     import matplotlib.pyplot as plt
 
     fr = vib.frequency_response(np.linspace(0, 3, 301), damping_ratio=[0.1, 0.2])
     assert fr.amplification.shape == fr.phase.shape == (2, 301)
+    assert vib.frequency_response(1.0, damping_ratio=0.1).amplification.tolist() == [[5.0]]  # scalars: one value
     assert fr.peak_ratio == pytest.approx([np.sqrt(1 - 2 * 0.01), np.sqrt(1 - 2 * 0.04)], abs=0.01)
     ax_d, ax_p = fr.plot()
     assert len(ax_d.get_lines()) == 2 and len(ax_p.get_lines()) == 2

@@ -1,6 +1,9 @@
 """The explorers: live sliders and pre-rendered scrubbers are built as documented."""
 
 import ipywidgets
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
 
 import rotorlib as rl
 
@@ -65,3 +68,32 @@ def test_every_explorer_draws_a_frame():
         fig = Figure()
         draw(fig, **params)
         assert fig.axes, f"{draw.__name__} drew nothing"
+
+
+def test_explorers_draw_what_rotorlib_computes():
+    # the seam: widgets compute with rotorlib, plotting draws those very numbers
+    ax = rl.widgets.free_vibration_explorer(Figure(), damping_ratio=0.2, natural_frequency=5.0, x0=0.5, duration=2.0)
+    t, x = ax.get_lines()[0].get_data()
+    assert np.array_equal(x, rl.vibration.free_response(t, natural_frequency=5.0, damping_ratio=0.2, x0=0.5))
+    _, ax_f = rl.widgets.two_dof_explorer(Figure(), mass_ratio=0.5, stiffness_ratio=2.0, points=40)
+    w, x1 = ax_f.get_lines()[0].get_data()
+    mass, stiffness = rl.vibration.two_dof_matrices(m1=1.0, m2=0.5, k1=1.0, k2=2.0)
+    expected = np.abs(rl.vibration.harmonic_response(w, mass=mass, stiffness=stiffness, force=[1.0, 0.0]))[:, 0]
+    assert np.array_equal(x1, expected)
+
+
+def test_draw_is_checked():
+    with pytest.raises(TypeError, match=r"draw cannot be called as draw\(fig, a=...\)"):
+        rl.widgets.scrubber(lambda fig, *, b: None, figsize=(1, 1), dpi=10, a=[1, 2])
+    with pytest.raises(ValueError, match="drew nothing"):
+        rl.widgets.scrubber(lambda fig, *, a: None, figsize=(1, 1), dpi=10, a=[1, 2])
+    with pytest.raises(ValueError, match=r"dpi must be an integer in \[10, 300\]"):
+        rl.widgets.scrubber(_draw, dpi=10**6, a=[1])
+    with pytest.raises(ValueError, match="figsize must have both sides"):
+        rl.widgets.live(_draw, figsize=(1e6, 1.0), a=(0.0, 1.0, 0.1))
+    with pytest.raises(ValueError, match="slider a values must be finite"):
+        rl.widgets.live(_draw, a=[0.0, float("nan")])
+    with pytest.raises(ValueError, match="more than 1000"):
+        rl.widgets.live(_draw, a=list(range(10**6)))
+    with pytest.raises(ValueError, match=r"mode must be an integer in \[1, 50\]"):
+        rl.widgets.beam_mode_explorer(Figure(), boundary="clamped-free", mode=10**6)

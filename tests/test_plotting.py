@@ -1,0 +1,84 @@
+"""rotorlib.plotting: one axes keyword everywhere, frames that draw exactly what they are given, named refusals."""
+
+import inspect
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+import rotorlib as rl
+from rotorlib import results
+
+DRAWING = [getattr(rl.plotting, name) for name in rl.plotting.__all__
+           if inspect.isfunction(getattr(rl.plotting, name)) and name != "style"]
+RESULT_PLOTS = [cls.plot for cls in vars(results).values() if inspect.isclass(cls) and "plot" in vars(cls)]
+
+
+@pytest.mark.parametrize("func", DRAWING, ids=[f.__name__ for f in DRAWING])
+def test_one_keyword_for_where_to_draw(func):
+    params = inspect.signature(func).parameters
+    assert "axes" not in params
+    if func.__name__.endswith("_frame"):   # a whole frame: drawn into a Figure
+        assert next(iter(params)) == "fig"
+    else:
+        assert params["ax"].kind is inspect.Parameter.KEYWORD_ONLY and params["ax"].default is None
+
+
+@pytest.mark.parametrize("method", RESULT_PLOTS, ids=[m.__qualname__ for m in RESULT_PLOTS])
+def test_result_plots_take_ax_first(method):
+    params = list(inspect.signature(method).parameters.values())
+    assert params[1].name == "ax" and params[1].default is None
+
+
+def test_plotting_holds_no_explorer():
+    # the explorers compute, so they live in rotorlib.widgets; plotting only draws
+    assert not [n for n in rl.plotting.__all__ if n.endswith("_explorer") or n.startswith("FLAP_")]
+    assert {"free_vibration_explorer", "flap_explorer", "rotating_beam_explorer"} <= set(rl.widgets.__all__)
+
+
+def test_frames_draw_exactly_the_data_given():
+    t = np.linspace(0.0, 1.0, 7)
+    x, env = np.cos(3 * t), np.exp(-t)
+    ax = rl.plotting.free_vibration_frame(Figure(), t, x, envelope=env, ylim=(-2.0, 2.0), title="a")
+    lines = ax.get_lines()
+    assert np.array_equal(lines[0].get_ydata(), x)
+    assert np.array_equal(lines[1].get_ydata(), env) and np.array_equal(lines[2].get_ydata(), -env)
+    assert ax.get_ylim() == (-2.0, 2.0) and ax.get_title() == "a"
+    ax_t, ax_h = rl.plotting.flap_frame(Figure(), t, 0.01 * t, {"β0": 0.02, "β1c": -0.01})
+    assert np.allclose(ax_t.get_lines()[0].get_ydata(), np.degrees(0.01 * t), rtol=1e-15)
+    assert [p.get_height() for p in ax_h.patches] == pytest.approx(np.degrees([0.02, -0.01]), rel=1e-15)
+
+
+def test_frequency_response_two_panels_need_a_pair():
+    fr = rl.vibration.frequency_response(np.linspace(0, 2, 5), damping_ratio=0.2)
+    fig = Figure()
+    single = fig.add_subplot()
+    with pytest.raises(TypeError, match="ax must be a pair of matplotlib Axes"):
+        fr.plot(ax=single)
+    assert fr.plot(ax=single, phase=False) is single
+    pair = fig.subplots(2, 1)
+    ax_d, ax_p = fr.plot(ax=pair)
+    assert ax_d is pair[0] and len(ax_p.get_lines()) == 1
+    with pytest.raises(TypeError, match="phase must be True or False"):
+        fr.plot(ax=pair, phase="no")
+
+
+def test_named_refusals():
+    fig = Figure()
+    with pytest.raises(TypeError, match="ax must be a matplotlib Axes"):
+        rl.plotting.time_response([0, 1], [0, 1], ax="left")
+    with pytest.raises(ValueError, match=r"responses must have shape \(2,\)"):
+        rl.plotting.time_response([0, 1], [0, 1, 2], ax=fig.add_subplot())
+    with pytest.raises(TypeError, match="fig must be a matplotlib Figure"):
+        rl.plotting.free_vibration_frame(fig.add_subplot(), [0, 1], [0, 1])
+    with pytest.raises(ValueError, match="x must have one row per entry of t"):
+        rl.plotting.free_vibration_frame(fig, [0, 1], [0, 1, 2])
+    polar = Figure().add_subplot(projection="polar")
+    with pytest.raises(ValueError, match=r"func\(r, psi\) must return an array of the grid's shape"):
+        rl.plotting.disk_map(lambda r, psi: 1.0, ax=polar)
+    with pytest.raises(ValueError, match=r"func\(r, psi\) must be finite"):
+        rl.plotting.disk_map(lambda r, psi: np.full_like(r, np.nan), ax=polar)
+    with pytest.raises(ValueError, match="ax must be a polar Axes"):
+        rl.plotting.disk_map(lambda r, psi: r, ax=fig.add_subplot())
+    with pytest.raises(ValueError, match=r"n_modes must be an integer in \[1, 50\]"):
+        rl.plotting.beam_modes("clamped-free", 10**6, ax=fig.add_subplot())
