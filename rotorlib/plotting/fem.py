@@ -2,23 +2,8 @@
 
 import numpy as np
 
-from .._validation import _describe
+from .. import _validation as _v
 from ._base import _axes, _finish_shapes, _instance
-
-#: Highest nP line a Campbell diagram draws.
-MAX_HARMONIC = 100
-
-
-def _harmonics(harmonics):
-    """The n of the nP lines: a non-empty iterable of integers in [1, MAX_HARMONIC]."""
-    if isinstance(harmonics, (str, bytes)) or not hasattr(harmonics, "__iter__"):
-        raise TypeError(f"harmonics must be an iterable of integers n >= 1 (the nP lines), got {_describe(harmonics)}")
-    values = list(harmonics)
-    if not values or not all(isinstance(n, (int, np.integer)) and not isinstance(n, bool) and 1 <= n <= MAX_HARMONIC
-                             for n in values):
-        raise ValueError(f"harmonics must be integers in [1, {MAX_HARMONIC}] (the nP lines), "
-                         f"got {_describe(harmonics)}")
-    return values
 
 __all__ = ["beam_mode_shapes", "campbell_diagram"]
 
@@ -58,13 +43,13 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
         Tracked frequencies from :func:`rotorlib.fem.campbell`.
     ax : matplotlib Axes, optional
         The Axes to draw on; a new figure's Axes when None.
-    harmonics : iterable of int, optional
-        The n of the nP lines drawn, each in [1, :data:`MAX_HARMONIC`].
+    harmonics : int or iterable of int, optional
+        The n of the nP lines drawn, each from 1 to 1000.
     """
     from ..results import CampbellDiagram
 
     _instance(diagram, CampbellDiagram, "diagram")
-    harmonics = _harmonics(harmonics)
+    harmonics = _v.harmonics(harmonics)
     ax = _axes(ax)
     s = diagram.speeds
     top = float(np.max(diagram.frequencies)) * 1.05
