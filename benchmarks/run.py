@@ -47,7 +47,7 @@ def amplification_factor():
     beta_list = beta.tolist()
 
     def candidate():
-        return rl.vibration.amplification_factor(beta, zeta)
+        return rl.vibration.amplification_factor(beta, damping_ratio=zeta)
 
     def baseline():
         return [1.0 / math.sqrt((1 - b * b) ** 2 + (2 * zeta * b) ** 2) for b in beta_list]
