@@ -40,10 +40,3 @@ __all__ = [
     "two_dof_frame",
 ]
 
-
-def __getattr__(name):  # TEMPORARY: the explorers moved to rotorlib.widgets; removed once every notebook says so
-    from .. import widgets
-
-    if name.endswith("_explorer") or name == "FLAP_EXPLORER_CONTROLS":
-        return getattr(widgets, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
