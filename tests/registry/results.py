@@ -1,6 +1,6 @@
 """Registry entries: rotorlib.results, the records of the vibration and flap solvers and fourier_series.
 
-(BeamModes, CampbellDiagram and LinearInflow are registered with the fem and aero areas.)
+(BeamModes, CampbellDiagram, LinearInflow and InflowSolution are registered with the fem and aero areas.)
 """
 
 import numpy as np
@@ -55,9 +55,6 @@ ENTRIES = [
           call=lambda **kw: _modal().to_modal(**kw)),
     Entry(results.ModalAnalysis.plot, dict(ax=_AX, labels=["m1", "m2"]),
           call=_cleared(lambda **kw: _modal().plot(**kw)), draws=True),
-    Entry(results.InflowSolution, dict(inflow=None, induced=None, iterations=None, converged=None, residual=None,
-                                       history=None),
-          skip=dict.fromkeys(("inflow", "induced", "iterations", "converged", "residual", "history"), _RECORD)),
     Entry(results.PeriodicResponse, dict(mean=None, cos=None, sin=None, residual=None),
           skip=dict.fromkeys(("mean", "cos", "sin", "residual"), _RECORD)),
     Entry(results.PeriodicResponse.__call__, dict(psi=np.linspace(0.0, 6.0, 5), derivative=2), counts=("derivative",),
