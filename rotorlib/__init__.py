@@ -18,6 +18,9 @@ flap
 beams
     Analytical Euler-Bernoulli beam roots, frequencies and mode shapes
     (Section 1.6).
+periodic
+    ``PeriodicSystem``: M q'' + C(ψ) q' + K(ψ) q = F(ψ), the one input type of
+    the time-element and stability solvers (Chapters 3-5).
 results
     Small frozen dataclasses returned by the solvers.
 plotting
@@ -33,7 +36,7 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("aero", "beams", "fem", "flap", "plotting", "results", "vibration", "widgets")
+_SUBMODULES = ("aero", "beams", "fem", "flap", "periodic", "plotting", "results", "vibration", "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 
 

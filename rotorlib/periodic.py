@@ -1,0 +1,234 @@
+r"""One input type for chapters 3-5: a linear system with periodic coefficients.
+
+.. math::
+    M(\psi)\,q'' + C(\psi)\,q' + K(\psi)\,q = F(\psi), \qquad
+    M, C, K, F \text{ periodic in } \psi \text{ with period } T,
+
+with ψ the nondimensional time (the azimuth ψ = Ωt for a rotor, T = 2π). The
+rigid flapping blade (:meth:`rotorlib.flap.FlappingBlade.system`), the modal
+elastic blade (:meth:`rotorlib.fem.ReducedRotorModel.system`) and the book's
+small examples all become a :class:`PeriodicSystem`, and every solver of the
+later chapters (time finite elements, Floquet stability) takes one.
+
+Each coefficient is a number (one degree of freedom), an (n, n) array (a
+length-n vector for F), or a callable of a scalar ψ returning one of those.
+Shapes are checked once, at construction, by evaluating each callable at one
+azimuth; every later evaluation is checked for shape and finiteness too.
+
+References
+----------
+Ganguli & Panchore (2016), Eqs. (2.60)-(2.61), (3.2)-(3.3), (4.29)-(4.33).
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _validation as _v
+
+__all__ = ["Coefficients", "PeriodicSystem"]
+
+
+class Coefficients(NamedTuple):
+    """M, C, K, F at one azimuth, or at several with a leading ψ axis.
+
+    Parameters
+    ----------
+    mass, damping, stiffness : ndarray, shape (n, n) or (m, n, n)
+        M, C and K.
+    forcing : ndarray, shape (n,) or (m, n)
+        F.
+    """
+
+    mass: np.ndarray
+    damping: np.ndarray
+    stiffness: np.ndarray
+    forcing: np.ndarray
+
+
+def _describe_shape(value):
+    return "a number" if np.ndim(value) == 0 else f"shape {np.shape(value)}"
+
+
+class PeriodicSystem:
+    r"""The system :math:`M q'' + C(\psi) q' + K(\psi) q = F(\psi)` with period ``period``.
+
+    Parameters
+    ----------
+    mass, damping, stiffness : float, array_like (n, n) or callable
+        M, C, K: a number for one degree of freedom, a square matrix, or a
+        function ``f(psi)`` of a scalar azimuth returning either.
+    forcing : float, array_like (n,) or callable, optional
+        F; ``None`` for a homogeneous system (F = 0).
+    period : float, optional
+        T > 0 (2π for one rotor revolution).
+
+    Examples
+    --------
+    >>> sys = PeriodicSystem(1.0, 2.0, 3.0, lambda psi: np.sin(psi))
+    >>> sys.n_dof, round(sys.period, 6)
+    (1, 6.283185)
+    >>> sys.state_matrix(0.0)
+    array([[ 0.,  1.],
+           [-3., -2.]])
+    """
+
+    def __init__(self, mass, damping, stiffness, forcing=None, *, period=2 * np.pi):
+        self._period = _v.bounded(period, "period", 1e-9, 1e9)
+        probe = 0.0
+        raw = {"mass": mass, "damping": damping, "stiffness": stiffness}
+        first = {name: self._probe(value, name, probe) for name, value in raw.items()}
+        shapes = {name: np.shape(v) for name, v in first.items()}
+        n = None
+        for name, value in first.items():
+            if np.ndim(value) not in (0, 2) or (np.ndim(value) == 2 and value.shape[0] != value.shape[1]):
+                raise ValueError(f"{name} must be a number or a square matrix, got {_describe_shape(value)}")
+            size = 1 if np.ndim(value) == 0 else value.shape[0]
+            if size == 0:
+                raise ValueError(f"{name} must not be empty")
+            n = size if n is None else n
+            if size != n:
+                listed = ", ".join(f"{k} {_describe_shape(first[k])}" for k in first)
+                raise ValueError(f"mass, damping and stiffness must have the same size: {listed}")
+        self._n = n
+        limit = 10_000
+        if n > limit:
+            raise ValueError(f"the system must have at most {limit} degrees of freedom, got {n} (from {shapes})")
+        if forcing is not None:
+            f0 = self._probe(forcing, "forcing", probe)
+            if not (np.ndim(f0) == 0 and n == 1) and np.shape(f0) != (n,):
+                raise ValueError(f"forcing must be {'a number or ' if n == 1 else ''}a vector of length {n} "
+                                 f"(the size of mass), got {_describe_shape(f0)}")
+        self._coefficients = {**raw, "forcing": forcing}
+        m0 = self._matrix("mass", probe)
+        try:
+            condition = np.linalg.cond(m0)
+        except np.linalg.LinAlgError:
+            condition = np.inf
+        if not np.isfinite(condition) or condition > 1e14:
+            raise ValueError(f"mass must be nonsingular (condition number {condition:.3g} at psi = 0)")
+
+    # ---- construction helpers ---------------------------------------------------------------------------
+    @staticmethod
+    def _probe(value, name, psi):
+        if callable(value):
+            out = value(psi)
+            try:
+                array = np.asarray(out, dtype=float)
+            except (TypeError, ValueError):
+                raise TypeError(f"{name}(psi) must return real numbers, got {out!r:.60}") from None
+            if not np.isfinite(array).all():
+                raise ValueError(f"{name}(psi) returned a value that is not finite at psi = {psi}")
+            return array
+        if isinstance(value, (str, bytes, bool)) or value is None:
+            raise TypeError(f"{name} must be a number, an array or a callable of psi, got {value!r:.60}")
+        return _v.as_float_array(value, name)
+
+    def _value(self, name, psi):
+        """The coefficient ``name`` at a scalar ``psi``, flattened to n*n (or n) checked entries."""
+        value = self._coefficients[name]
+        size = self._n if name == "forcing" else self._n * self._n
+        if value is None:
+            return np.zeros(size)
+        if not callable(value):
+            return np.asarray(value, dtype=float).reshape(size)
+        out = value(psi)
+        try:
+            array = np.asarray(out, dtype=float)
+        except (TypeError, ValueError):
+            raise TypeError(f"{name}(psi) must return real numbers, got {out!r:.60}") from None
+        if array.size != size:
+            raise ValueError(f"{name}(psi) must return {size} values (as at psi = 0), got {_describe_shape(array)} "
+                             f"at psi = {psi}")
+        if not np.isfinite(array).all():
+            raise ValueError(f"{name}(psi) returned a value that is not finite at psi = {psi}")
+        return array.reshape(size)
+
+    def _matrix(self, name, psi):
+        return self._value(name, psi).reshape(self._n, self._n)
+
+    # ---- public interface ---------------------------------------------------------------------------------
+    @property
+    def n_dof(self):
+        """int: the number of degrees of freedom n."""
+        return self._n
+
+    @property
+    def period(self):
+        """float: the period T of the coefficients."""
+        return self._period
+
+    @property
+    def is_homogeneous(self):
+        """bool: whether the forcing is zero (given as None)."""
+        return self._coefficients["forcing"] is None
+
+    def at(self, psi):
+        """M, C, K, F at ``psi``: (n, n), (n, n), (n, n), (n,) arrays, with a leading axis for an array ``psi``.
+
+        Parameters
+        ----------
+        psi : float or array_like, shape (m,)
+            Azimuths (nondimensional times).
+
+        Returns
+        -------
+        Coefficients
+            ``(mass, damping, stiffness, forcing)``.
+        """
+        psi_array = _v.as_float_array(psi, "psi")
+        if psi_array.ndim > 1:
+            raise ValueError(f"psi must be a number or a 1-D array, got shape {psi_array.shape}")
+        points = np.atleast_1d(psi_array)
+        if points.size > 1_000_000:
+            raise ValueError(f"psi must have at most 1000000 azimuths, got {points.size}")
+        n = self._n
+        out = [np.empty((points.size, n, n)) for _ in range(3)] + [np.empty((points.size, n))]
+        names = ("mass", "damping", "stiffness", "forcing")
+        for k, name in enumerate(names):
+            if not callable(self._coefficients[name]):
+                out[k][:] = self._value(name, 0.0).reshape(out[k].shape[1:])
+                continue
+            for i, p in enumerate(points):
+                out[k][i] = self._value(name, float(p)).reshape(out[k].shape[1:])
+        if psi_array.ndim == 0:
+            out = [a[0] for a in out]
+        return Coefficients(*out)
+
+    def state_matrix(self, psi):
+        r"""The first-order matrix :math:`A(\psi)` of :math:`x' = A x + b`, :math:`x = (q, q')`.
+
+        .. math::
+            A = \begin{bmatrix} 0 & I \\ -M^{-1}K & -M^{-1}C \end{bmatrix},
+
+        with :math:`M^{-1}[K\;C]` obtained by solving with M (never inverting it).
+
+        Parameters
+        ----------
+        psi : float or array_like, shape (m,)
+            Azimuths.
+
+        Returns
+        -------
+        ndarray, shape (2n, 2n) or (m, 2n, 2n)
+        """
+        mass, damping, stiffness, _ = self.at(psi)
+        n = self._n
+        lower = -np.linalg.solve(mass, np.concatenate([stiffness, damping], axis=-1))
+        upper = np.broadcast_to(np.concatenate([np.zeros((n, n)), np.eye(n)], axis=-1), lower.shape)
+        return np.concatenate([upper, lower], axis=-2)
+
+    def homogeneous(self):
+        """The same system with F = 0 (for stability analysis).
+
+        Returns
+        -------
+        PeriodicSystem
+        """
+        c = self._coefficients
+        return PeriodicSystem(c["mass"], c["damping"], c["stiffness"], None, period=self._period)
+
+    def __repr__(self):
+        kinds = ", ".join(f"{k}={'callable' if callable(v) else 'None' if v is None else 'constant'}"
+                          for k, v in self._coefficients.items())
+        return f"PeriodicSystem(n_dof={self._n}, period={self._period:.6g}, {kinds})"

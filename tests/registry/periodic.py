@@ -1,0 +1,26 @@
+"""Registry entries: rotorlib.periodic (the periodic-coefficient system of chapters 3-5)."""
+
+import numpy as np
+
+from rotorlib.periodic import Coefficients, PeriodicSystem
+
+from . import Entry
+
+_M, _C, _K = np.diag([3.0, 4.0]), np.array([[1.0, 2.0], [3.0, 4.0]]), np.array([[5.0, 0.0], [0.0, 9.0]])
+_KW = dict(mass=_M, damping=lambda psi: _C * (1 + 0.1 * np.cos(psi)), stiffness=_K,
+           forcing=lambda psi: np.array([np.sin(psi), np.cos(psi)]), period=2 * np.pi)
+
+
+def _system():
+    return PeriodicSystem(**_KW)
+
+
+ENTRIES = [
+    Entry(PeriodicSystem, _KW),
+    Entry(PeriodicSystem.at, dict(psi=np.linspace(0, 6, 4)), call=lambda **kw: _system().at(**kw)),
+    Entry(PeriodicSystem.state_matrix, dict(psi=np.linspace(0, 6, 4)),
+          call=lambda **kw: _system().state_matrix(**kw)),
+    Entry(PeriodicSystem.homogeneous, {}, call=lambda **kw: _system().homogeneous(**kw)),
+    Entry(Coefficients, dict(mass=_M, damping=_C, stiffness=_K, forcing=np.zeros(2)),
+          skip={k: "a record: stores computed values" for k in ("mass", "damping", "stiffness", "forcing")}),
+]

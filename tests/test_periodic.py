@@ -1,0 +1,85 @@
+"""rotorlib.periodic: the one input type of chapters 3-5."""
+
+import numpy as np
+import pytest
+
+from rotorlib.periodic import PeriodicSystem
+
+RNG = np.random.default_rng(3)
+_A = RNG.normal(size=(3, 3))
+MASS = _A @ _A.T + 3 * np.eye(3)   # symmetric positive definite, not diagonal
+
+
+def damping(psi):
+    return np.array([[1.0, 0.2, 0.0], [0.1, 2.0, 0.3], [0.0, 0.4, 1.5]]) * (1 + 0.3 * np.sin(psi))
+
+
+def stiffness(psi):
+    return np.diag([4.0, 9.0, 16.0]) + 0.5 * np.cos(2 * psi) * np.ones((3, 3))
+
+
+def forcing(psi):
+    return np.array([np.sin(psi), 0.0, np.cos(3 * psi)])
+
+
+SYSTEM = PeriodicSystem(MASS, damping, stiffness, forcing)
+
+
+def test_state_matrix_turns_the_second_order_equation_into_first_order():
+    # x' = A x with x = (q, q') must give q'' that satisfies M q'' + C q' + K q = 0 (the definition, not the formula)
+    for psi in (0.0, 0.7, 2.5):
+        a = SYSTEM.state_matrix(psi)
+        x = RNG.normal(size=6)
+        q, v = x[:3], x[3:]
+        dx = a @ x
+        assert dx[:3] == pytest.approx(v, abs=1e-15)
+        assert MASS @ dx[3:] + damping(psi) @ v + stiffness(psi) @ q == pytest.approx(np.zeros(3), abs=1e-12)
+
+
+def test_one_dof_state_matrix_is_the_companion_matrix():
+    sys = PeriodicSystem(2.0, 3.0, 8.0)
+    assert sys.state_matrix(1.0) == pytest.approx(np.array([[0.0, 1.0], [-4.0, -1.5]]), abs=1e-15)
+    assert sys.n_dof == 1 and sys.is_homogeneous
+
+
+def test_at_is_vectorized_with_a_leading_axis():
+    psi = np.linspace(0, 2 * np.pi, 7)
+    many = SYSTEM.at(psi)
+    assert many.mass.shape == (7, 3, 3) and many.forcing.shape == (7, 3)
+    for i, p in enumerate(psi):
+        one = SYSTEM.at(p)
+        assert one.damping == pytest.approx(damping(p)) and many.stiffness[i] == pytest.approx(stiffness(p))
+        assert many.forcing[i] == pytest.approx(forcing(p))
+    assert SYSTEM.state_matrix(psi).shape == (7, 6, 6)
+
+
+def test_homogeneous_drops_the_forcing_only():
+    free = SYSTEM.homogeneous()
+    assert free.is_homogeneous and not SYSTEM.is_homogeneous
+    assert free.at(1.0).forcing == pytest.approx(np.zeros(3), abs=0.0)
+    assert free.state_matrix(1.0) == pytest.approx(SYSTEM.state_matrix(1.0))
+
+
+@pytest.mark.parametrize(("kwargs", "error", "text"), [
+    (dict(mass=np.ones((2, 3))), ValueError, "mass must be a number or a square matrix"),
+    (dict(stiffness=np.eye(3)), ValueError, "mass, damping and stiffness must have the same size"),
+    (dict(forcing=np.ones(3)), ValueError, "forcing must be a vector of length 2"),
+    (dict(period=0.0), ValueError, "period must lie in"),
+    (dict(damping=lambda p: np.full((2, 2), np.nan)), ValueError, "damping(psi) returned a value that is not finite"),
+    (dict(damping=lambda p: np.eye(3)), ValueError, "mass, damping and stiffness must have the same size"),
+    (dict(mass=np.zeros((2, 2))), ValueError, "mass must be nonsingular"),
+    (dict(forcing="wind"), TypeError, "forcing must be a number, an array or a callable"),
+    (dict(stiffness=lambda p: "stiff"), TypeError, "stiffness(psi) must return real numbers"),
+])
+def test_bad_input_is_named(kwargs, error, text):
+    base = dict(mass=np.eye(2), damping=np.eye(2), stiffness=np.eye(2), forcing=None)
+    base.update(kwargs)
+    with pytest.raises(error) as info:
+        PeriodicSystem(base.pop("mass"), base.pop("damping"), base.pop("stiffness"), **base)
+    assert text in str(info.value)
+
+
+def test_a_callable_that_changes_shape_later_is_caught():
+    sys = PeriodicSystem(1.0, lambda p: 1.0 if p < 1 else [1.0, 2.0], 1.0)
+    with pytest.raises(ValueError, match=r"damping\(psi\) must return 1 values"):
+        sys.at([0.0, 2.0])
