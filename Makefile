@@ -5,6 +5,9 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
+# One BLAS thread per process: the test workers and notebook kernels already use both cores, and
+# oversubscribed OpenBLAS threads can make a 400x400 eigh a hundred times slower.
+export OPENBLAS_NUM_THREADS ?= 1
 
 .PHONY: book test lab bench lint clean setup vendor
 

@@ -193,6 +193,24 @@ class FlappingBlade:
         res = resp(fine, 2) + c_f * resp(fine, 1) + k_f * resp(fine) - f_f
         return PeriodicResponse(mean=resp.mean, cos=resp.cos, sin=resp.sin, residual=float(np.max(np.abs(res))))
 
+    def system(self):
+        """The flap equation as a :class:`~rotorlib.periodic.PeriodicSystem` (M = 1, C(ψ), K(ψ), F(ψ); period 2π).
+
+        The same coefficients as :meth:`coefficients`, so the time-element and
+        stability solvers of Chapters 3-5 take the rigid blade as they take the
+        elastic one.
+
+        Returns
+        -------
+        PeriodicSystem
+        """
+        from .periodic import PeriodicSystem
+
+        def part(k):
+            return lambda psi: float(self.coefficients(psi)[k])
+
+        return PeriodicSystem(1.0, part(0), part(1), part(2), period=2 * np.pi)
+
     def classical_coefficients(self):
         r"""Closed-form β0, β1c, β1s of the first-harmonic theory (ν = 1 only).
 

@@ -138,3 +138,14 @@ def test_flap_forcing_uses_the_gradient_of_the_induced_part_only():
     theta = 0.2 - 0.14 * rr
     direct = gamma * 0.5 * ((theta * ut**2 - lam * ut) * rr) @ w
     assert blade.coefficients(psi)[2] == pytest.approx(direct, rel=1e-13, abs=1e-15)
+
+
+def test_system_is_the_flap_equation():
+    blade = flap.FlappingBlade(**BLADE, inflow=aero.linear_inflow(0.007, advance_ratio=0.3, disk_angle=np.radians(5)))
+    sys = blade.system()
+    psi = np.linspace(0, 2 * np.pi, 9)
+    c, k, f = blade.coefficients(psi)
+    at = sys.at(psi)
+    assert sys.n_dof == 1 and sys.period == pytest.approx(2 * np.pi)
+    assert at.mass[:, 0, 0] == pytest.approx(np.ones(9)) and at.damping[:, 0, 0] == pytest.approx(c)
+    assert at.stiffness[:, 0, 0] == pytest.approx(k) and at.forcing[:, 0] == pytest.approx(f)

@@ -32,3 +32,4 @@ ENTRIES = [
     Entry(flap.FlightCondition, dict(blade=None, operating_point=None, response=None),
           skip={"blade": _RECORD, "operating_point": _RECORD, "response": _RECORD}),
 ]
+ENTRIES.append(Entry(flap.FlappingBlade.system, {}, call=lambda **kw: _blade().system(**kw)))
