@@ -259,7 +259,8 @@ def bemt_inflow(r, pitch, *, solidity, lift_slope=2 * np.pi, climb_ratio=0.0):
     r : array_like
         Radii over R, in [0, 1].
     pitch : array_like
-        θ at each ``r`` (rad), in [0, π/2): a section at negative pitch would need reverse flow.
+        θ at each ``r`` (rad), in [0, 100]: a section at negative pitch would need reverse flow; the
+        ideal twist :math:`\theta_{tip}/r` grows large near the root, which the formula handles.
     solidity, lift_slope : float
         σ and a.
     climb_ratio : float, optional
@@ -272,7 +273,7 @@ def bemt_inflow(r, pitch, *, solidity, lift_slope=2 * np.pi, climb_ratio=0.0):
     True
     """
     r = _v.bounded_array(r, "r", 0.0, 1.0)
-    theta = _v.bounded_array(pitch, "pitch", 0.0, np.pi / 2)
+    theta = _v.bounded_array(pitch, "pitch", 0.0, 100.0)   # large near the root for the ideal twist theta_tip/r
     _v.broadcast_shape(r=r, pitch=theta)
     sigma = _v.bounded(solidity, "solidity", 1e-4, 1.0, why="real rotors: 0.03-0.15")
     a = _v.bounded(lift_slope, "lift_slope", 0.1, 10.0, why="2π for a thin aerofoil")
