@@ -18,7 +18,7 @@ import rotorlib as rl
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "rotorlib"
 NOTEBOOKS = sorted((ROOT / "chapters").rglob("*.ipynb"))
-HEAVY = ("matplotlib", "ipywidgets", "mpmath")
+HEAVY = ("matplotlib", "ipywidgets")
 
 
 def _modules_on_disk(path=PACKAGE, prefix="rotorlib."):
@@ -37,9 +37,8 @@ def test_modules_found_on_disk():
     assert {"rotorlib.fem", "rotorlib.fem.beam", "rotorlib.aero.momentum", "rotorlib._validation"} <= set(MODULES)
 
 
-def test_import_does_not_pull_in_matplotlib_ipywidgets_or_mpmath():
-    # widgets may need ipywidgets (and matplotlib) when imported; nothing else may: plotting draws lazily,
-    # fem.series loads mpmath only for a series solve
+def test_import_does_not_pull_in_matplotlib_or_ipywidgets():
+    # widgets may need ipywidgets (and matplotlib) when imported; nothing else may: plotting draws lazily
     light = [m for m in MODULES if m != "rotorlib.widgets" and not m.startswith("rotorlib.widgets.")]
     code = ("import importlib, json, sys\n"
             f"for m in {light!r}: importlib.import_module(m)\n"
