@@ -21,6 +21,9 @@ beams
 periodic
     ``PeriodicSystem``: M q'' + C(ψ) q' + K(ψ) q = F(ψ), the one input type of
     the time-element and stability solvers (Chapters 3-5).
+timefe
+    p-version finite elements in time: the periodic and the initial-value
+    response of a ``PeriodicSystem`` (Chapter 3).
 results
     Small frozen dataclasses returned by the solvers.
 plotting
@@ -36,7 +39,8 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("aero", "beams", "fem", "flap", "periodic", "plotting", "results", "vibration", "widgets")
+_SUBMODULES = ("aero", "beams", "fem", "flap", "periodic", "plotting", "results", "timefe", "vibration",
+               "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 
 

@@ -17,6 +17,7 @@ __all__ = [
     "LinearInflow",
     "ModalAnalysis",
     "PeriodicResponse",
+    "TimeResponse",
     "fourier_series",
 ]
 
@@ -403,3 +404,104 @@ class CampbellDiagram:
         from . import plotting
 
         return plotting.campbell_diagram(self, ax=ax, harmonics=_v.harmonics(harmonics))
+
+
+@dataclass(frozen=True, eq=False)
+class TimeResponse:
+    r"""A time-element response: displacement and velocity at the nodes, and the element polynomials between them.
+
+    Returned by :func:`rotorlib.timefe.periodic_response` and
+    :func:`rotorlib.timefe.initial_value_response`. Times are nondimensional
+    (ψ, rad); displacement and velocity are in the units of the system's q and
+    dq/dψ.
+
+    Attributes
+    ----------
+    psi : ndarray, shape (n_times,)
+        Every node time, ascending, element ends shared: ``n_elements * (n_nodes - 1) + 1`` times over
+        [0, T] (periodic; the last node repeats the first) or [0, t_end].
+    displacement : ndarray, shape (n_dof, n_times)
+        q at the nodes.
+    velocity : ndarray, shape (n_dof, n_times)
+        v = dq/dψ at the nodes (an unknown of its own, not a derivative of q's polynomial).
+    n_elements : int
+        Number of time elements.
+    n_nodes : int
+        Nodes per element.
+    nodes : str
+        ``"lobatto"`` or ``"equispaced"``.
+    periodic : bool
+        True for a periodic solve (then :meth:`evaluate` takes ψ modulo the period).
+    period : float
+        T, the system's period (rad).
+    edges : ndarray, shape (n_elements + 1,)
+        The element ends ψ (rad).
+    """
+
+    psi: np.ndarray
+    displacement: np.ndarray
+    velocity: np.ndarray
+    n_elements: int
+    n_nodes: int
+    nodes: str
+    periodic: bool
+    period: float
+    edges: np.ndarray
+
+    @property
+    def n_dof(self):
+        """int: the number of degrees of freedom n."""
+        return self.displacement.shape[0]
+
+    def evaluate(self, psi, derivative=0):
+        """Displacement (``derivative=0``) or its ψ-derivative (1) at any ``psi``, from the element polynomials.
+
+        Parameters
+        ----------
+        psi : float or array_like, shape (m,)
+            Times ψ (rad): any real for a periodic response (taken modulo the
+            period), within [0, t_end] otherwise.
+        derivative : {0, 1}
+            0 for q, 1 for dq/dψ of q's polynomial.
+
+        Returns
+        -------
+        ndarray, shape (n_dof, m), or (m,) for one degree of freedom (no m axis for a scalar ``psi``)
+        """
+        from .timefe import _evaluate
+
+        return _evaluate(self, psi, self.displacement, derivative, "derivative")
+
+    def velocity_at(self, psi):
+        """Velocity v at any ``psi``, from the element polynomials of the velocity unknowns.
+
+        Parameters
+        ----------
+        psi : float or array_like, shape (m,)
+            Times ψ (rad), as for :meth:`evaluate`.
+
+        Returns
+        -------
+        ndarray, shape (n_dof, m), or (m,) for one degree of freedom (no m axis for a scalar ``psi``)
+        """
+        from .timefe import _evaluate
+
+        return _evaluate(self, psi, self.velocity, 0, "derivative")
+
+    def plot(self, ax=None, *, velocity=False):
+        """Plot the response against ψ: element polynomials as curves, node values as dots.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        velocity : bool
+            Plot the velocity instead of the displacement.
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        from . import plotting
+
+        return plotting.time_fe_response(self, ax=ax, velocity=velocity)

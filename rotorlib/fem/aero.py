@@ -204,6 +204,34 @@ class ReducedRotorModel:
         d = self.scale * _combine(self._loads, psi) if self._loads else np.zeros(n)
         return self.mass, b, c, d
 
+    def system(self):
+        """The modal blade equation as a :class:`~rotorlib.periodic.PeriodicSystem` (A, B(ψ), C(ψ), D(ψ); period 2π).
+
+        The same coefficients as :meth:`coefficients`, so the time-element and
+        stability solvers of Chapters 3-5 take the elastic blade as they take the
+        rigid one (:meth:`rotorlib.flap.FlappingBlade.system`).
+
+        Returns
+        -------
+        PeriodicSystem
+        """
+        from ..periodic import PeriodicSystem
+
+        # B, C and D come from one coefficients() call per azimuth: PeriodicSystem asks for each separately
+        memo = {}
+
+        def part(k):
+            def value(psi):
+                key = float(psi)
+                if key not in memo:
+                    if len(memo) >= 16384:
+                        memo.clear()
+                    memo[key] = self.coefficients(key)
+                return memo[key][k]
+            return value
+
+        return PeriodicSystem(self.mass, part(1), part(2), part(3), period=2 * np.pi)
+
 
 def reduce(beam, forcing, *, speed, n_modes, scale):
     """Modal reduction of the blade equation to ``n_modes`` modes at speed λ (Eqs. (2.58)-(2.61)).

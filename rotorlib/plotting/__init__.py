@@ -19,6 +19,7 @@ from .frames import (
     rotating_beam_frame,
     two_dof_frame,
 )
+from .timefe import time_fe_response
 from .vibration import beam_modes, frequency_response, mode_components, time_response
 
 __all__ = [
@@ -36,6 +37,7 @@ __all__ = [
     "mode_components",
     "rotating_beam_frame",
     "style",
+    "time_fe_response",
     "time_response",
     "two_dof_frame",
 ]

@@ -1,0 +1,509 @@
+r"""p-version finite elements in time: periodic and initial-value responses (book Sections 3.2-3.8).
+
+The second-order system :math:`M q'' + C(\psi) q' + K(\psi) q = F(\psi)` of a
+:class:`~rotorlib.periodic.PeriodicSystem` is written in first-order form with
+displacement and velocity as unknowns (Eqs. (3.2)-(3.3), (3.25)-(3.26)),
+
+.. math::
+    M v' + C v + K q = F, \qquad v - q' = 0.
+
+On each time element both are interpolated by Lagrange polynomials
+:math:`N_j(\psi)` through ``n_nodes`` nodes, :math:`q = \sum_j N_j q_j`,
+:math:`v = \sum_j N_j v_j` (Eqs. (3.6)-(3.14)), and the residuals are made
+orthogonal to the same functions (Bubnov-Galerkin, Eqs. (3.4)-(3.5),
+(3.27)-(3.30)):
+
+.. math::
+    \int N_i\Big(M\sum_j N_j' v_j + C\sum_j N_j v_j + K\sum_j N_j q_j - F\Big)\,d\psi = 0, \qquad
+    \int N_i\Big(\sum_j N_j v_j - \sum_j N_j' q_j\Big)\,d\psi = 0.
+
+Displacement and velocity are continuous across elements (shared nodes). The
+integrals use Gauss-Legendre quadrature with ``2 n_nodes + 8`` points per
+element: exact for the constant-coefficient products (degree ``2 n_nodes - 2``)
+and with margin for coefficients that vary periodically within an element.
+Element matrices are evaluated at all elements and points at once
+(``einsum``) and scattered into one sparse matrix.
+
+*Periodic conditions* :math:`q(0) = q(T)`, :math:`v(0) = v(T)` tie the last
+node to the first (global node index modulo the number of distinct nodes); for
+one element this is the book's Eq. (3.47), which adds the first and last rows
+and columns of Eq. (3.46). *Initial conditions* march element by element: the
+first node of each element is known from the previous one, and the equations of
+its first test function are dropped.
+
+Nodes are ``"equispaced"`` (the book's element) or ``"lobatto"``
+(Gauss-Lobatto-Legendre points). Equispaced nodes are ill-conditioned at high
+order (the condition number grows ~10x per node): above about 20 nodes use
+``"lobatto"``, or more elements. Both placements span the same polynomials, so
+where both are well conditioned they give the same solution to round-off.
+
+References
+----------
+Ganguli & Panchore (2016), Chapter 3, Eqs. (3.1)-(3.47).
+Borri, M. (1986), Helicopter rotor dynamics by finite element time approximation,
+*Computers & Mathematics with Applications* 12A(1), 149-160.
+"""
+
+import functools
+import warnings
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.special import roots_jacobi
+
+from . import _validation as _v
+from .periodic import PeriodicSystem
+from .results import TimeResponse
+
+__all__ = ["MAX_ELEMENTS", "MAX_NODES", "NODE_PLACEMENTS", "element_nodes", "initial_value_response",
+           "periodic_response", "shape_functions"]
+
+#: Node placements within an element.
+NODE_PLACEMENTS = ("lobatto", "equispaced")
+#: Most elements per solve.
+MAX_ELEMENTS = 2000
+#: Most nodes per element (Lobatto nodes stay well conditioned; equispaced ones are ill-conditioned beyond ~20).
+MAX_NODES = 60
+#: Most entries n_elements * (2 n_dof n_nodes)^2 of the element matrices held at once (~160 MB).
+MAX_ENTRIES = 20_000_000
+#: Below this reciprocal condition number (after row and column scaling) a system is refused as singular: the
+#: answer would amplify round-off and discretization error by more than ~1e10. Healthy systems measure 1e-6 to 1e-1
+#: (up to 2000 elements, 60 Lobatto nodes); an undamped resonance 1e-12 to 1e-18; equispaced nodes fall ~10x per
+#: added node (1.7e-10 at 24 nodes).
+RCOND_LIMIT = 1e-10
+#: Equispaced elements with more nodes than this get a warning (and a refusal names the node placement).
+EQUISPACED_WARN = 20
+_DENSE_LIMIT = 1200
+
+
+# ---- shape functions --------------------------------------------------------------------------------------
+def _reference_nodes(n_nodes, nodes):
+    """Nodes on [-1, 1], ascending, ends included."""
+    if nodes == "equispaced":
+        return np.linspace(-1.0, 1.0, n_nodes)
+    inner = roots_jacobi(n_nodes - 2, 1.0, 1.0)[0] if n_nodes > 2 else np.empty(0)   # zeros of P'_{p-1}
+    return np.concatenate([[-1.0], np.sort(inner), [1.0]])
+
+
+def _barycentric_weights(x):
+    diff = x[:, None] - x[None, :]
+    np.fill_diagonal(diff, 1.0)
+    # scaled by a power of 2 per factor so that 60 nodes neither overflow nor underflow
+    return 1.0 / np.prod(diff * 0.5, axis=1)
+
+
+def _lagrange(x, weights, xi):
+    """N_j(xi): (m, p), by the first (modified) barycentric formula, exact at the nodes."""
+    diff = xi[:, None] - x[None, :]
+    hit = diff == 0.0
+    diff[hit] = 1.0
+    ell = np.prod(diff * 0.5, axis=1)
+    values = ell[:, None] * weights[None, :] / diff
+    rows = hit.any(axis=1)
+    values[rows] = hit[rows].astype(float)
+    return values
+
+
+def _differentiation(x, weights):
+    """D with D[i, j] = N_j'(x_i) on the reference element; N'(xi) = N(xi) @ D exactly (degree p-2)."""
+    diff = x[:, None] - x[None, :]
+    np.fill_diagonal(diff, 1.0)
+    d = (weights[None, :] / weights[:, None]) / diff
+    np.fill_diagonal(d, 0.0)
+    np.fill_diagonal(d, -d.sum(axis=1))
+    return d
+
+
+@functools.lru_cache(maxsize=32)
+def _element(n_nodes, nodes):
+    """The reference element of ``n_nodes`` ``nodes`` (cached: its arrays are shared, never written)."""
+    return _Element(n_nodes, nodes)
+
+
+class _Element:
+    """Reference element data: nodes, weights, differentiation matrix, quadrature."""
+
+    def __init__(self, n_nodes, nodes):
+        self.x = _reference_nodes(n_nodes, nodes)
+        self.w = _barycentric_weights(self.x)
+        self.d = _differentiation(self.x, self.w)
+        self.gauss, self.gauss_weights = np.polynomial.legendre.leggauss(2 * n_nodes + 8)
+        self.n = _lagrange(self.x, self.w, self.gauss)
+        self.dn = self.n @ self.d
+
+    def values(self, xi, derivative):
+        """Shape functions (derivative 0) or their ξ-derivatives (1) at reference points ``xi``: (m, p)."""
+        n = _lagrange(self.x, self.w, xi)
+        return n if derivative == 0 else n @ self.d
+
+
+def _check_nodes(n_nodes, nodes):
+    n_nodes = _v.bounded_int(n_nodes, "n_nodes", 2, MAX_NODES, why="2 for a linear element")
+    nodes = _v.choice(nodes, "nodes", NODE_PLACEMENTS)
+    if nodes == "equispaced" and n_nodes > EQUISPACED_WARN:
+        warnings.warn(f"{n_nodes} equispaced nodes: the Lagrange basis is ill-conditioned at this order "
+                      "(use nodes='lobatto' or more elements)", RuntimeWarning, stacklevel=3)
+    return n_nodes, nodes
+
+
+def element_nodes(*, n_nodes, nodes="lobatto", start=0.0, end=2 * np.pi):
+    """The node times of one time element on [start, end].
+
+    Parameters
+    ----------
+    n_nodes : int
+        Nodes per element, 2 to :data:`MAX_NODES`.
+    nodes : {"lobatto", "equispaced"}
+        Gauss-Lobatto-Legendre points, or equal spacing (the book's element).
+    start, end : float
+        The element's first and last time ψ (rad), start < end.
+
+    Returns
+    -------
+    ndarray, shape (n_nodes,)
+
+    Examples
+    --------
+    >>> element_nodes(n_nodes=4, nodes="equispaced") / np.pi   # the book's 0, 2π/3, 4π/3, 2π
+    array([0.        , 0.66666667, 1.33333333, 2.        ])
+    """
+    n_nodes, nodes = _check_nodes(n_nodes, nodes)
+    start, end = _interval(start, end)
+    return start + (_reference_nodes(n_nodes, nodes) + 1.0) * (end - start) / 2
+
+
+def _interval(start, end):
+    start = _v.bounded(start, "start", -1e9, 1e9)
+    end = _v.bounded(end, "end", -1e9, 1e9)
+    if not end - start > 1e-9 * max(1.0, abs(start)):
+        raise ValueError(f"end must exceed start, got start = {start!r}, end = {end!r}")
+    return start, end
+
+
+def shape_functions(psi, *, n_nodes, nodes="lobatto", start=0.0, end=2 * np.pi, derivative=0):
+    r"""Lagrange shape functions :math:`N_j(\psi)` of one time element (Eqs. (3.10)-(3.14)), or :math:`dN_j/d\psi`.
+
+    Parameters
+    ----------
+    psi : array_like, shape (m,)
+        Times ψ (rad) in [start, end].
+    n_nodes : int
+        Nodes per element, 2 to :data:`MAX_NODES`.
+    nodes : {"lobatto", "equispaced"}
+        Node placement.
+    start, end : float
+        The element's first and last time ψ (rad), start < end.
+    derivative : {0, 1}
+        0 for :math:`N_j`, 1 for :math:`dN_j/d\psi`.
+
+    Returns
+    -------
+    ndarray, shape (m, n_nodes)
+        Column j is :math:`N_j`; each row sums to 1 (derivative 0) or 0 (derivative 1).
+
+    Examples
+    --------
+    >>> shape_functions([0.0, np.pi], n_nodes=3, nodes="equispaced")
+    array([[1., 0., 0.],
+           [0., 1., 0.]])
+    """
+    n_nodes, nodes = _check_nodes(n_nodes, nodes)
+    start, end = _interval(start, end)
+    derivative = _v.bounded_int(derivative, "derivative", 0, 1)
+    psi = _v.as_float_array(psi, "psi")
+    if psi.ndim > 1 or psi.size > 1_000_000:
+        raise ValueError(f"psi must be a number or a 1-D array of at most 1000000 times, got shape {psi.shape}")
+    span = end - start
+    if np.any(psi < start - 1e-12 * span) or np.any(psi > end + 1e-12 * span):
+        raise ValueError(f"psi must lie in the element [start, end] = [{start:g}, {end:g}]")
+    element = _element(n_nodes, nodes)
+    xi = np.clip(2.0 * (np.atleast_1d(psi) - start) / span - 1.0, -1.0, 1.0)
+    return element.values(xi, derivative) * (2.0 / span if derivative else 1.0)
+
+
+# ---- element matrices ------------------------------------------------------------------------------------
+def _check_system(system):
+    if not isinstance(system, PeriodicSystem):
+        raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem, got {_v._describe(system)}")
+    return system
+
+
+def _check_size(n_elements, n_nodes, n_dof):
+    entries = n_elements * (2 * n_dof * n_nodes) ** 2
+    if entries > MAX_ENTRIES:
+        raise ValueError(f"the element matrices would hold {entries:.3g} entries (n_elements = {n_elements}, "
+                         f"n_nodes = {n_nodes}, {n_dof} degrees of freedom), more than {MAX_ENTRIES:.0e}: "
+                         "use fewer elements or nodes")
+
+
+def _element_matrices(system, edges, element):
+    r"""E[e, i, r, j, c] and b[e, i, r] of every element.
+
+    Row (i, r): test function N_i, equation r (r < n: the dynamic equation, r >= n: v - q' = 0).
+    Column (j, c): node j, unknown c (c < n: q, c >= n: v).
+    """
+    n, p = system.n_dof, element.x.size
+    h = np.diff(edges)
+    psi = edges[:-1, None] + (element.gauss[None, :] + 1.0) * h[:, None] / 2   # (E, G)
+    mass, damping, stiffness, forcing = (a.reshape(*psi.shape, *a.shape[1:]) for a in system.at(psi.ravel()))
+    wq = element.gauss_weights[None, :] * h[:, None] / 2                        # dψ = (h/2) dξ
+    nn = np.einsum("eg,gi,gj->egij", wq, element.n, element.n)                  # N_i N_j dψ per point
+    ndn = np.einsum("g,gi,gj->ij", element.gauss_weights, element.n, element.dn)   # ∫ N_i N_j' dψ (h cancels)
+    big = np.zeros((h.size, p, 2 * n, p, 2 * n))
+    big[:, :, :n, :, :n] = np.einsum("egij,egrc->eirjc", nn, stiffness)
+    big[:, :, :n, :, n:] = (np.einsum("egij,egrc->eirjc", nn, damping)
+                            + np.einsum("g,gi,gj,egrc->eirjc", element.gauss_weights, element.n, element.dn, mass))
+    eye = np.eye(n)
+    big[:, :, n:, :, :n] = -np.einsum("ij,rc->irjc", ndn, eye)[None]
+    big[:, :, n:, :, n:] = np.einsum("eij,rc->eirjc", nn.sum(axis=1), eye)
+    rhs = np.zeros((h.size, p, 2 * n))
+    rhs[:, :, :n] = np.einsum("eg,gi,egr->eir", wq, element.n, forcing)
+    return big, rhs
+
+
+def _reciprocal(maxima):
+    """1 / max|entry| per row or column (1 where a row is empty): the equilibration factors."""
+    out = np.ones_like(maxima)
+    np.divide(1.0, maxima, out=out, where=maxima > 0)
+    return out
+
+
+def _singular(rcond, where, n_nodes, nodes, why=None):
+    """The refusal of a singular system; ``why`` defaults to the periodic problem's reason."""
+    if nodes == "equispaced" and n_nodes > EQUISPACED_WARN:
+        why = (f"{n_nodes} equispaced nodes make the Lagrange basis ill-conditioned: use nodes='lobatto' "
+               "(the same polynomials, well conditioned)")
+    elif why is None:
+        why = ("the homogeneous system has a periodic solution (a Floquet multiplier at 1: e.g. an undamped "
+               "system forced at resonance, or a free rigid-body mode), so the periodic response is not unique")
+    return ValueError(f"the {where} linear system is singular or ill-conditioned (reciprocal condition number "
+                      f"{rcond:.2e} after scaling): {why}")
+
+
+def _solve(matrix, rhs, where, n_nodes, nodes):
+    """Solve the scaled sparse system; refuse a singular one by its condition estimate."""
+    size = rhs.size
+    r = _reciprocal(abs(matrix).max(axis=1).toarray().ravel())
+    scaled = sp.diags(r) @ matrix
+    c = _reciprocal(abs(scaled).max(axis=0).toarray().ravel())
+    scaled = (scaled @ sp.diags(c)).tocsc()
+    b = r * rhs
+    if size <= _DENSE_LIMIT:
+        dense = scaled.toarray()
+        lu, piv = sla.lu_factor(dense, check_finite=False)
+        rcond, _ = sla.lapack.dgecon(lu, np.linalg.norm(dense, 1), norm="1")
+        if not rcond > RCOND_LIMIT:
+            raise _singular(rcond, where, n_nodes, nodes)
+        y = sla.lu_solve((lu, piv), b, check_finite=False)
+    else:
+        try:
+            lu = spla.splu(scaled)
+        except RuntimeError:
+            raise _singular(0.0, where, n_nodes, nodes) from None
+        inverse = spla.LinearOperator((size, size), matvec=lu.solve, rmatvec=lambda x: lu.solve(x, trans="T"),
+                                      dtype=float)
+        rcond = 1.0 / (spla.norm(scaled, 1) * spla.onenormest(inverse, t=1))   # t=1: deterministic (Hager)
+        if not rcond > RCOND_LIMIT:
+            raise _singular(rcond, where, n_nodes, nodes)
+        y = lu.solve(b)
+    x = c * y
+    if not np.all(np.isfinite(x)):
+        raise _singular(0.0, where, n_nodes, nodes)
+    return x
+
+
+def _result(system, edges, element, states, *, nodes, periodic):
+    n = system.n_dof
+    return TimeResponse(psi=_node_times(edges, element.x), displacement=np.ascontiguousarray(states[:, :n].T),
+                        velocity=np.ascontiguousarray(states[:, n:].T), n_elements=edges.size - 1,
+                        n_nodes=element.x.size, nodes=nodes, periodic=periodic, period=system.period, edges=edges)
+
+
+def _node_times(edges, x):
+    local = edges[:-1, None] + (x[None, :-1] + 1.0) * np.diff(edges)[:, None] / 2
+    return np.concatenate([local.ravel(), edges[-1:]])
+
+
+# ---- solvers ---------------------------------------------------------------------------------------------
+def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
+    r"""The steady periodic response of ``system`` over one period, by finite elements in time (Section 3.2).
+
+    Solves the weak form of module :mod:`rotorlib.timefe` on ``n_elements``
+    equal elements of [0, T] with :math:`q(0) = q(T)`, :math:`v(0) = v(T)`
+    (Eqs. (3.46)-(3.47)). The error falls exponentially with ``n_nodes`` and as
+    a power of the element length with ``n_elements``: for
+    :math:`u'' + 2u' + 3u = \sum_{n=1}^5(\sin n\psi + \cos n\psi)` (Eq. (3.15))
+    the defaults reach a maximum nodal error of about 1e-12; the book's element,
+    ``n_elements=1, n_nodes=17, nodes="equispaced"``, about 1e-3.
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+        :math:`M q'' + C(\psi) q' + K(\psi) q = F(\psi)` with its period T.
+    n_elements : int
+        Number of equal time elements over one period, 1 to :data:`MAX_ELEMENTS`.
+    n_nodes : int
+        Nodes per element (polynomial degree + 1), 2 to :data:`MAX_NODES`.
+    nodes : {"lobatto", "equispaced"}
+        Gauss-Lobatto-Legendre nodes (well conditioned at any order) or equally
+        spaced ones (the book's; ill-conditioned beyond ~20 nodes, with a warning).
+
+    Returns
+    -------
+    TimeResponse
+        Node times over [0, T] (the last equals the first), displacement and velocity.
+
+    Raises
+    ------
+    ValueError
+        For a singular periodic problem (the homogeneous system has a T-periodic
+        solution, e.g. undamped and forced at resonance), and for bad arguments.
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Sections 3.2-3.8, Eqs. (3.4)-(3.14), (3.25)-(3.31), (3.46)-(3.47).
+
+    Examples
+    --------
+    >>> sys = PeriodicSystem(1.0, 2.0, 3.0, lambda psi: np.sin(psi) + np.cos(psi))
+    >>> r = periodic_response(sys)
+    >>> float(np.max(np.abs(r.displacement[0] - 0.5 * np.sin(r.psi)))) < 1e-12   # exact: sin(ψ)/2
+    True
+    """
+    system = _check_system(system)
+    n_elements = _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
+    n_nodes, nodes = _check_nodes(n_nodes, nodes)
+    n, p = system.n_dof, n_nodes
+    _check_size(n_elements, n_nodes, n)
+    element = _element(n_nodes, nodes)
+    edges = np.linspace(0.0, system.period, n_elements + 1)
+    big, rhs = _element_matrices(system, edges, element)
+    distinct = n_elements * (p - 1)
+    node = (np.arange(n_elements)[:, None] * (p - 1) + np.arange(p)[None, :]) % distinct       # (E, p)
+    dof = node[:, :, None] * (2 * n) + np.arange(2 * n)[None, None, :]                        # (E, p, 2n)
+    rows = np.broadcast_to(dof[:, :, :, None, None], big.shape)
+    cols = np.broadcast_to(dof[:, None, None, :, :], big.shape)
+    size = distinct * 2 * n
+    matrix = sp.coo_matrix((big.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size)).tocsr()
+    vector = np.bincount(dof.ravel(), weights=rhs.ravel(), minlength=size)
+    states = _solve(matrix, vector, "periodic", n_nodes, nodes).reshape(distinct, 2 * n)
+    states = np.concatenate([states, states[:1]])
+    return _result(system, edges, element, states, nodes=nodes, periodic=True)
+
+
+def _initial_state(value, name, n):
+    array = _v.as_float_array(value, name)
+    if array.shape not in ((n,), () if n == 1 else (n,)):
+        raise ValueError(f"{name} must be {'a number or ' if n == 1 else ''}a vector of length {n} "
+                         f"(the system's degrees of freedom), got shape {array.shape}")
+    return array.reshape(n)
+
+
+def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, nodes="lobatto"):
+    r"""The response of ``system`` from :math:`q(0) = q_0`, :math:`v(0) = v_0` up to ``t_end``, transient included.
+
+    Marches element by element over ``n_elements`` equal elements of
+    [0, t_end]: the first node of each element is known (the initial state, or
+    the previous element's last node) and the Galerkin equations of the first
+    test function are dropped, leaving a square system for the other nodes
+    (for one element, the book's initial-condition solve of Section 3.3).
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+        :math:`M q'' + C(\psi) q' + K(\psi) q = F(\psi)`.
+    q0, v0 : float or array_like, shape (n,)
+        Initial displacement and velocity (a number for one degree of freedom).
+    t_end : float
+        Final time ψ (rad), in (0, 1e6].
+    n_elements : int
+        Number of equal time elements, 1 to :data:`MAX_ELEMENTS`.
+    n_nodes : int
+        Nodes per element, 2 to :data:`MAX_NODES`.
+    nodes : {"lobatto", "equispaced"}
+        Node placement within each element.
+
+    Returns
+    -------
+    TimeResponse
+        With ``periodic=False``; node times over [0, t_end].
+
+    Raises
+    ------
+    ValueError
+        If an element's system is singular, if the response leaves the float
+        range (an unstable system over a long time), and for bad arguments.
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Section 3.3, Eqs. (3.19)-(3.31), Fig. 3.1(c)-(d).
+
+    Examples
+    --------
+    >>> sys = PeriodicSystem(1.0, 0.0, 1.0)                          # q'' + q = 0
+    >>> r = initial_value_response(sys, q0=1.0, v0=0.0, t_end=2 * np.pi, n_elements=16)
+    >>> bool(abs(r.displacement[0, -1] - 1.0) < 1e-6)                 # exact: cos ψ
+    True
+    """
+    system = _check_system(system)
+    n = system.n_dof
+    q0, v0 = _initial_state(q0, "q0", n), _initial_state(v0, "v0", n)
+    t_end = _v.bounded(t_end, "t_end", 1e-9, 1e6)
+    n_elements = _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
+    n_nodes, nodes = _check_nodes(n_nodes, nodes)
+    p, m = n_nodes, (n_nodes - 1) * 2 * n
+    _check_size(n_elements, n_nodes, n)
+    element = _element(n_nodes, nodes)
+    edges = np.linspace(0.0, t_end, n_elements + 1)
+    big, rhs = _element_matrices(system, edges, element)
+    own = big[:, 1:, :, 1:, :].reshape(n_elements, m, m)
+    known = big[:, 1:, :, 0, :].reshape(n_elements, m, 2 * n)
+    scale = _reciprocal(np.abs(own).max(axis=2))[:, :, None]                # row equilibration
+    own, known, load = own * scale, known * scale, rhs[:, 1:].reshape(n_elements, m, 1) * scale
+    short = "an element too long for the system's time scales: use more elements"
+    try:
+        solved = np.linalg.solve(own, np.concatenate([load, known, np.broadcast_to(np.eye(m), own.shape)], axis=2))
+    except np.linalg.LinAlgError:
+        raise _singular(0.0, "initial-value element", n_nodes, nodes, short) from None
+    inverse = solved[:, :, 1 + 2 * n:]                 # for the condition number only; the march uses the solves
+    rcond = 1.0 / (np.abs(own).sum(axis=1).max(axis=1) * np.abs(inverse).sum(axis=1).max(axis=1))
+    worst = int(np.argmin(rcond))
+    if not rcond[worst] > RCOND_LIMIT:
+        raise _singular(rcond[worst], f"initial-value (element {worst + 1})", n_nodes, nodes, short)
+    states = np.empty((n_elements * (p - 1) + 1, 2 * n))
+    states[0] = np.concatenate([q0, v0])
+    with np.errstate(over="ignore", invalid="ignore"):
+        for e in range(n_elements):
+            rest = solved[e, :, 0] - solved[e, :, 1:1 + 2 * n] @ states[e * (p - 1)]
+            states[e * (p - 1) + 1:(e + 1) * (p - 1) + 1] = rest.reshape(p - 1, 2 * n)
+    if not np.all(np.isfinite(states)):
+        raise ValueError(f"the response leaves the float range before t_end = {t_end:g} (an unstable system): "
+                         "shorten t_end")
+    return _result(system, edges, element, states, nodes=nodes, periodic=False)
+
+
+def _evaluate(response, psi, values, derivative, derivative_name):
+    """Values (or ψ-derivatives) of the element polynomials through ``values`` (n_dof, n_times) at ``psi``."""
+    derivative = _v.bounded_int(derivative, derivative_name, 0, 1)
+    psi = _v.as_float_array(psi, "psi")
+    if psi.ndim > 1 or psi.size > 1_000_000:
+        raise ValueError(f"psi must be a number or a 1-D array of at most 1000000 times, got shape {psi.shape}")
+    edges, p = response.edges, response.n_nodes
+    start, end = float(edges[0]), float(edges[-1])
+    t = np.atleast_1d(psi)
+    if response.periodic:
+        t = start + np.mod(t - start, end - start)
+    elif np.any(t < start - 1e-12 * (end - start)) or np.any(t > end + 1e-12 * (end - start)):
+        raise ValueError(f"psi must lie in [{start:g}, {end:g}], the span of this initial-value response")
+    e = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, edges.size - 2)
+    h = edges[e + 1] - edges[e]
+    xi = np.clip(2.0 * (t - edges[e]) / h - 1.0, -1.0, 1.0)
+    shape = _element(p, response.nodes).values(xi, derivative)
+    if derivative:
+        shape = shape * (2.0 / h)[:, None]
+    local = values[:, e[:, None] * (p - 1) + np.arange(p)[None, :]]           # (n_dof, m, p)
+    out = np.einsum("mp,dmp->dm", shape, local)
+    out = out.reshape(out.shape[0], *psi.shape)
+    return out[0] if out.shape[0] == 1 else out
