@@ -333,7 +333,11 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     Solves the weak form of module :mod:`rotorlib.timefe` on ``n_elements``
     equal elements of [0, T] with :math:`q(0) = q(T)`, :math:`v(0) = v(T)`
     (Eqs. (3.46)-(3.47)). The error falls exponentially with ``n_nodes`` and as
-    a power of the element length with ``n_elements``: for
+    :math:`h^{2\lfloor p/2\rfloor}` with the element length h (p = ``n_nodes``:
+    an even-degree element loses one order, as Galerkin approximations of a
+    first-order operator do on uniform meshes). The node placement changes the
+    basis, not the polynomial space: where both are well conditioned, equispaced
+    and Lobatto nodes give the same solution to round-off. For
     :math:`u'' + 2u' + 3u = \sum_{n=1}^5(\sin n\psi + \cos n\psi)` (Eq. (3.15))
     the defaults reach a maximum nodal error of about 1e-12; the book's element,
     ``n_elements=1, n_nodes=17, nodes="equispaced"``, about 1e-3.
@@ -408,7 +412,9 @@ def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, node
     [0, t_end]: the first node of each element is known (the initial state, or
     the previous element's last node) and the Galerkin equations of the first
     test function are dropped, leaving a square system for the other nodes
-    (for one element, the book's initial-condition solve of Section 3.3).
+    (for one element, the book's initial-condition solve of Section 3.3). The
+    nodal error falls as :math:`h^{p-1}` (p = ``n_nodes``): the test space is the
+    trial space vanishing at each element's start.
 
     Parameters
     ----------
