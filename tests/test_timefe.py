@@ -144,7 +144,7 @@ def test_exponential_convergence_in_the_node_count():
     errors = np.array([max_error(timefe.periodic_response(scalar_system(), n_elements=4, n_nodes=int(p)))
                        for p in counts])
     slope, _ = np.polyfit(counts, np.log(errors), 1)
-    print(f"4 elements: errors {', '.join(f'{e:.1e}' for e in errors)} at n_nodes {list(counts)}; "
+    print(f"4 elements: errors {', '.join(f'{e:.1e}' for e in errors)} at n_nodes {counts.tolist()}; "
           f"ln(error) slope {slope:.2f} per node (error x {np.exp(slope):.3f} per added node)")
     assert slope < -1.5
     # exponential, not algebraic: the log-log slope keeps steepening
@@ -162,7 +162,7 @@ def test_algebraic_convergence_in_the_element_count(n_nodes, rate):
     errors = np.array([max_error(timefe.periodic_response(scalar_system(), n_elements=int(e), n_nodes=n_nodes))
                        for e in elements])
     slope = -np.polyfit(np.log(elements), np.log(errors), 1)[0]
-    print(f"n_nodes = {n_nodes}: errors {', '.join(f'{e:.1e}' for e in errors)} at n_elements {list(elements)}; "
+    print(f"n_nodes = {n_nodes}: errors {', '.join(f'{e:.1e}' for e in errors)} at n_elements {elements.tolist()}; "
           f"fitted order {slope:.2f}")
     assert slope == pytest.approx(rate, abs=0.4)
 
