@@ -97,3 +97,14 @@ def test_draw_is_checked():
         rl.widgets.live(_draw, a=list(range(10**6)))
     with pytest.raises(ValueError, match=r"mode must be an integer in \[1, 50\]"):
         rl.widgets.beam_mode_explorer(Figure(), boundary="clamped-free", mode=10**6)
+
+
+def test_integer_triples_give_integer_sliders():
+    import ipywidgets
+
+    def draw(fig, *, n, x):
+        fig.add_subplot().plot([0, n], [0, x])
+
+    box = rl.widgets.live(draw, n=(1, 5, 1), x=(0.0, 1.0, 0.5))
+    kinds = {w.description: type(w) for w in box.children if hasattr(w, "description")}
+    assert kinds["n"] is ipywidgets.IntSlider and kinds["x"] is ipywidgets.FloatSlider

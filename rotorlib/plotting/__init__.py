@@ -17,6 +17,7 @@ from .frames import (
     free_vibration_frame,
     inflow_frame,
     rotating_beam_frame,
+    time_element_frame,
     two_dof_frame,
 )
 from .timefe import time_fe_response
@@ -37,6 +38,7 @@ __all__ = [
     "mode_components",
     "rotating_beam_frame",
     "style",
+    "time_element_frame",
     "time_fe_response",
     "time_response",
     "two_dof_frame",

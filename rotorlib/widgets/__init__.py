@@ -20,6 +20,7 @@ matplotlib only when a figure is drawn.
 from .aero import FLAP_EXPLORER_CONTROLS, flap_explorer, inflow_explorer
 from .core import MAX_FRAMES, MAX_OPTIONS, live, scrubber
 from .fem import rotating_beam_explorer
+from .timefe import time_element_explorer
 from .vibration import beam_mode_explorer, forced_vibration_explorer, free_vibration_explorer, two_dof_explorer
 
 __all__ = [
@@ -34,5 +35,6 @@ __all__ = [
     "live",
     "rotating_beam_explorer",
     "scrubber",
+    "time_element_explorer",
     "two_dof_explorer",
 ]

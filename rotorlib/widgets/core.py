@@ -97,8 +97,8 @@ def live(draw, *, figsize=(9.0, 3.6), **sliders):
     figsize : (float, float)
         Figure size in inches, each side in (0, 40].
     **sliders
-        ``name=(min, max, step)`` for a float slider (finite, min < max,
-        0 < step <= max - min), or a list of at most :data:`MAX_OPTIONS` values.
+        ``name=(min, max, step)`` for a slider (finite, min < max, 0 < step <= max - min; integers
+        throughout give an integer slider), or a list of at most :data:`MAX_OPTIONS` values.
 
     Returns
     -------
@@ -119,7 +119,8 @@ def live(draw, *, figsize=(9.0, 3.6), **sliders):
             if not lo < hi or not 0 < step <= hi - lo:
                 raise ValueError(f"slider {name} must be (min, max, step) with min < max and 0 < step <= max - min, "
                                  f"got {spec}")
-            specs[name] = (lo, hi, step)
+            integral = all(isinstance(x, (int, np.integer)) and not isinstance(x, bool) for x in spec)
+            specs[name] = tuple(int(x) for x in (lo, hi, step)) if integral else (lo, hi, step)
         elif isinstance(spec, (list, np.ndarray)):
             specs[name] = _slider_options(name, spec)
         else:
@@ -132,8 +133,9 @@ def live(draw, *, figsize=(9.0, 3.6), **sliders):
     for name, spec in specs.items():
         if isinstance(spec, tuple):
             lo, hi, step = spec
-            controls[name] = ipywidgets.FloatSlider(value=lo, min=lo, max=hi, step=step, description=name,
-                                                    continuous_update=False, style={"description_width": "initial"})
+            slider = ipywidgets.IntSlider if isinstance(lo, int) else ipywidgets.FloatSlider
+            controls[name] = slider(value=lo, min=lo, max=hi, step=step, description=name,
+                                    continuous_update=False, style={"description_width": "initial"})
         else:
             controls[name] = ipywidgets.SelectionSlider(options=spec, description=name,
                                                         style={"description_width": "initial"})

@@ -72,4 +72,6 @@ ENTRIES = [
                                        title="t")),
     _entry(plotting.flap_frame, dict(fig=_FRAME_FIG, psi=_T, flap=0.1 * _T, harmonics={"β0": 0.05, "β1c": -0.01},
                                      title="t")),
+    _entry(plotting.time_element_frame, dict(fig=_FRAME_FIG, psi=_T, exact=0.1 * _T, approximate=0.1 * _T + 1e-3,
+                                             node_times=_T[::2], node_values=0.1 * _T[::2], title="t")),
 ]

@@ -36,6 +36,8 @@ ENTRIES = [
                                             disk_angle_deg=3.0)),
     _explorer(widgets.flap_explorer, dict(advance_ratio=0.3, lock_number=8.0, n_harmonics=3),
               counts=("n_harmonics",)),
+    _explorer(widgets.time_element_explorer, dict(n_nodes=6, n_elements=2, n_harmonics=2, nodes="lobatto"),
+              counts=("n_nodes", "n_elements", "n_harmonics")),
     _explorer(widgets.rotating_beam_explorer, dict(speed=3.0, root="clamped", n_elements=3, n_modes=2),
               counts=("n_elements", "n_modes")),
 ]
