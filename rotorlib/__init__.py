@@ -21,6 +21,9 @@ beams
 periodic
     ``PeriodicSystem``: M q'' + C(ψ) q' + K(ψ) q = F(ψ), the one input type of
     the time-element and stability solvers (Chapters 3-5).
+integrate
+    The classical fourth-order Runge-Kutta method as the book writes it, with
+    ``solve_ivp``'s layout, and a marcher for a ``PeriodicSystem`` (Section 3.9).
 timefe
     p-version finite elements in time: the periodic and the initial-value
     response of a ``PeriodicSystem`` (Chapter 3).
@@ -39,7 +42,7 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("aero", "beams", "fem", "flap", "periodic", "plotting", "results", "timefe", "vibration",
+_SUBMODULES = ("aero", "beams", "fem", "flap", "integrate", "periodic", "plotting", "results", "timefe", "vibration",
                "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 

@@ -17,6 +17,7 @@ __all__ = [
     "LinearInflow",
     "ModalAnalysis",
     "PeriodicResponse",
+    "RK4Result",
     "TimeResponse",
     "fourier_series",
 ]
@@ -505,3 +506,33 @@ class TimeResponse:
         from . import plotting
 
         return plotting.time_fe_response(self, ax=ax, velocity=velocity)
+
+
+@dataclass(frozen=True, eq=False)
+class RK4Result:
+    """A fixed-step Runge-Kutta march, laid out as ``scipy.integrate.solve_ivp``'s result.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n_t,)
+        The kept times, from t0 to t_end (every ``save_every``-th step).
+    y : ndarray, shape (n, n_t)
+        The state at those times, one column per time (for a second-order
+        system marched in first-order form: q in the first n_dof rows, q' below).
+    step : float
+        The step h asked for.
+    last_step : float
+        The length of the last step: h, or less when the span is not a whole
+        number of steps (the march ends exactly at t_end).
+    n_steps : int
+        Steps taken.
+    nfev : int
+        Right-hand-side evaluations (4 per step).
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    step: float
+    last_step: float
+    n_steps: int
+    nfev: int
