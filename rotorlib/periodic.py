@@ -99,8 +99,15 @@ class PeriodicSystem:
             if not (np.ndim(f0) == 0 and n == 1) and np.shape(f0) != (n,):
                 raise ValueError(f"forcing must be {'a number or ' if n == 1 else ''}a vector of length {n} "
                                  f"(the size of mass), got {_describe_shape(f0)}")
-        self._coefficients = {**raw, "forcing": forcing}
+        stored = {name: value if callable(value) else first[name] for name, value in raw.items()}
+        if forcing is not None and not callable(forcing):
+            forcing = self._probe(forcing, "forcing", probe)
+        self._coefficients = {**stored, "forcing": forcing}
+        self._shapes = {name: np.shape(v) for name, v in first.items()}
+        if forcing is not None:
+            self._shapes["forcing"] = np.shape(f0)
         m0 = self._matrix("mass", probe)
+        self._mass_scale = float(np.max(np.abs(np.linalg.svd(m0, compute_uv=False)))) if np.isfinite(m0).all() else 0.0
         try:
             condition = np.linalg.cond(m0)
         except np.linalg.LinAlgError:
@@ -110,19 +117,23 @@ class PeriodicSystem:
 
     # ---- construction helpers ---------------------------------------------------------------------------
     @staticmethod
-    def _probe(value, name, psi):
+    def _returned(out, name, psi):
+        """A callback's output as a real float array: numbers only (no str, bool or None), all finite."""
+        array = np.asarray(out) if out is not None else None
+        if array is None or array.dtype.kind not in "iuf":
+            raise TypeError(f"{name}(psi) must return real numbers, got {_v._describe(out)} at psi = {psi}")
+        array = array.astype(float)
+        if not np.isfinite(array).all():
+            raise ValueError(f"{name}(psi) returned a value that is not finite at psi = {psi}")
+        return array
+
+    @classmethod
+    def _probe(cls, value, name, psi):
         if callable(value):
-            out = value(psi)
-            try:
-                array = np.asarray(out, dtype=float)
-            except (TypeError, ValueError):
-                raise TypeError(f"{name}(psi) must return real numbers, got {out!r:.60}") from None
-            if not np.isfinite(array).all():
-                raise ValueError(f"{name}(psi) returned a value that is not finite at psi = {psi}")
-            return array
+            return cls._returned(value(psi), name, psi)
         if isinstance(value, (str, bytes, bool)) or value is None:
             raise TypeError(f"{name} must be a number, an array or a callable of psi, got {value!r:.60}")
-        return _v.as_float_array(value, name)
+        return np.array(_v.as_float_array(value, name))   # a copy: later changes to the caller's array do not leak
 
     def _value(self, name, psi):
         """The coefficient ``name`` at a scalar ``psi``, flattened to n*n (or n) checked entries."""
@@ -131,17 +142,11 @@ class PeriodicSystem:
         if value is None:
             return np.zeros(size)
         if not callable(value):
-            return np.asarray(value, dtype=float).reshape(size)
-        out = value(psi)
-        try:
-            array = np.asarray(out, dtype=float)
-        except (TypeError, ValueError):
-            raise TypeError(f"{name}(psi) must return real numbers, got {out!r:.60}") from None
-        if array.size != size:
-            raise ValueError(f"{name}(psi) must return {size} values (as at psi = 0), got {_describe_shape(array)} "
-                             f"at psi = {psi}")
-        if not np.isfinite(array).all():
-            raise ValueError(f"{name}(psi) returned a value that is not finite at psi = {psi}")
+            return value.reshape(size)
+        array = self._returned(value(psi), name, psi)
+        if array.shape != self._shapes[name]:
+            raise ValueError(f"{name}(psi) must return the shape it returned at psi = 0, {self._shapes[name]}; got "
+                             f"{_describe_shape(array)} at psi = {psi}")
         return array.reshape(size)
 
     def _matrix(self, name, psi):
@@ -191,6 +196,14 @@ class PeriodicSystem:
                 continue
             for i, p in enumerate(points):
                 out[k][i] = self._value(name, float(p)).reshape(out[k].shape[1:])
+        if callable(self._coefficients["mass"]):
+            # singular values against the size of M at psi = 0: catches a 1x1 mass that passes through zero too
+            sv = np.linalg.svd(out[0], compute_uv=False)
+            bad = ~((sv[:, -1] > 1e-14 * sv[:, 0]) & (sv[:, -1] > 1e-14 * self._mass_scale))
+            if np.any(bad):
+                where = points[bad][0]
+                raise ValueError(f"mass must be nonsingular at every psi; at psi = {where:g} its smallest singular "
+                                 f"value is {sv[bad][0, -1]:.3g} (largest at psi = 0: {self._mass_scale:.3g})")
         if psi_array.ndim == 0:
             out = [a[0] for a in out]
         return Coefficients(*out)

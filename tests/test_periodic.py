@@ -81,5 +81,21 @@ def test_bad_input_is_named(kwargs, error, text):
 
 def test_a_callable_that_changes_shape_later_is_caught():
     sys = PeriodicSystem(1.0, lambda p: 1.0 if p < 1 else [1.0, 2.0], 1.0)
-    with pytest.raises(ValueError, match=r"damping\(psi\) must return 1 values"):
+    with pytest.raises(ValueError, match=r"damping\(psi\) must return the shape it returned at psi = 0"):
         sys.at([0.0, 2.0])
+
+
+def test_constants_are_copied_and_callback_outputs_checked():
+    mass = np.eye(2)
+    sys = PeriodicSystem(mass, np.eye(2), np.eye(2))
+    mass[:] = np.nan                      # the caller's array changes later: the system keeps its own copy
+    assert sys.at(0.0).mass == pytest.approx(np.eye(2))
+    for bad in ("1", True, None):
+        with pytest.raises(TypeError, match=r"damping\(psi\) must return real numbers"):
+            PeriodicSystem(1.0, lambda p, bad=bad: bad, 1.0)
+
+
+def test_a_mass_that_vanishes_away_from_zero_is_refused():
+    sys = PeriodicSystem(lambda p: np.cos(p / 2) ** 2, 0.1, 1.0)
+    with pytest.raises(ValueError, match="mass must be nonsingular at every psi"):
+        sys.state_matrix(np.pi)
