@@ -57,8 +57,8 @@ from . import _validation as _v
 from .periodic import PeriodicSystem
 from .results import TimeResponse
 
-__all__ = ["MAX_ELEMENTS", "MAX_NODES", "NODE_PLACEMENTS", "element_nodes", "initial_value_response",
-           "periodic_response", "shape_functions"]
+__all__ = ["MAX_ELEMENTS", "MAX_NODES", "NODE_PLACEMENTS", "ResolutionWarning", "element_nodes",
+           "initial_value_response", "periodic_response", "shape_functions"]
 
 #: Node placements within an element.
 NODE_PLACEMENTS = ("lobatto", "equispaced")
@@ -252,15 +252,45 @@ def _element_matrices(system, edges, element):
     nn = np.einsum("eg,gi,gj->egij", wq, element.n, element.n)                  # N_i N_j dψ per point
     ndn = np.einsum("g,gi,gj->ij", element.gauss_weights, element.n, element.dn)   # ∫ N_i N_j' dψ (h cancels)
     big = np.zeros((h.size, p, 2 * n, p, 2 * n))
-    big[:, :, :n, :, :n] = np.einsum("egij,egrc->eirjc", nn, stiffness)
-    big[:, :, :n, :, n:] = (np.einsum("egij,egrc->eirjc", nn, damping)
-                            + np.einsum("g,gi,gj,egrc->eirjc", element.gauss_weights, element.n, element.dn, mass))
+    ndn_g = np.einsum("g,gi,gj->gij", element.gauss_weights, element.n, element.dn)   # N_i N_j' per point
+    big[:, :, :n, :, :n] = np.einsum("egij,egrc->eirjc", nn, stiffness, optimize=True)
+    big[:, :, :n, :, n:] = (np.einsum("egij,egrc->eirjc", nn, damping, optimize=True)
+                            + np.einsum("gij,egrc->eirjc", ndn_g, mass, optimize=True))
     eye = np.eye(n)
     big[:, :, n:, :, :n] = -np.einsum("ij,rc->irjc", ndn, eye)[None]
     big[:, :, n:, :, n:] = np.einsum("eij,rc->eirjc", nn.sum(axis=1), eye)
     rhs = np.zeros((h.size, p, 2 * n))
-    rhs[:, :, :n] = np.einsum("eg,gi,egr->eir", wq, element.n, forcing)
+    rhs[:, :, :n] = np.einsum("eg,gi,egr->eir", wq, element.n, forcing, optimize=True)
+    _check_resolution(mass, damping, stiffness, h, p)
     return big, rhs
+
+
+class ResolutionWarning(RuntimeWarning):
+    """The time elements are too long for the fastest motion of the system: the answer is not to be trusted."""
+
+
+#: A degree-d element follows the free motion e^{s psi} of a system while h |s| <= RESOLUTION * d. Measured on
+#: q'' + q = 0 marched over 20 elements: 6 nodes give errors 1e-2, 0.9 at h|s| = 0.5 d, 1.0 d; 17 nodes 9e-8, 5e-3,
+#: and order one at 1.5 d.
+RESOLUTION = 1.0
+
+
+def _check_resolution(mass, damping, stiffness, h, p):
+    """Warn when h |s| exceeds RESOLUTION * (p - 1) for an eigenvalue s of the state matrix at some point."""
+    n = mass.shape[-1]
+    flat = (a.reshape(-1, n, n) for a in (mass, damping, stiffness))
+    mass, damping, stiffness = flat
+    step = max(1, mass.shape[0] // 64)                    # a subsample of the quadrature points is enough
+    m, c, k = mass[::step], damping[::step], stiffness[::step]
+    lower = -np.linalg.solve(m, np.concatenate([k, c], axis=-1))
+    upper = np.broadcast_to(np.concatenate([np.zeros((n, n)), np.eye(n)], axis=-1), lower.shape)
+    fastest = float(np.max(np.abs(np.linalg.eigvals(np.concatenate([upper, lower], axis=-2)))))
+    if np.max(h) * fastest > RESOLUTION * (p - 1):
+        needed = int(np.ceil(np.sum(h) * fastest / (RESOLUTION * (p - 1))))
+        warnings.warn(f"the time elements are too long for this system: its fastest free motion has rate "
+                      f"|s| = {fastest:.3g} per unit psi, and an element of degree {p - 1} follows it only while "
+                      f"h |s| <= {RESOLUTION * (p - 1):g}, but h |s| = {np.max(h) * fastest:.3g}; use at least "
+                      f"{needed} elements (or more nodes per element)", ResolutionWarning, stacklevel=4)
 
 
 def _reciprocal(maxima):
@@ -339,8 +369,11 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     basis, not the polynomial space: where both are well conditioned, equispaced
     and Lobatto nodes give the same solution to round-off. For
     :math:`u'' + 2u' + 3u = \sum_{n=1}^5(\sin n\psi + \cos n\psi)` (Eq. (3.15))
-    the defaults reach a maximum nodal error of about 1e-12; the book's element,
-    ``n_elements=1, n_nodes=17, nodes="equispaced"``, about 1e-3.
+    the defaults reach a maximum error of 3e-10 over the period; the book's element,
+    ``n_elements=1, n_nodes=17, nodes="equispaced"``, cannot follow five harmonics
+    (error 0.4; 2.5e-3 with three). Coefficients must be periodic with the
+    system's period (checked at 0 and T), and a :class:`ResolutionWarning` is
+    issued when the elements are too long for the system's fastest free motion.
 
     Parameters
     ----------
@@ -381,6 +414,7 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     n_nodes, nodes = _check_nodes(n_nodes, nodes)
     n, p = system.n_dof, n_nodes
     _check_size(n_elements, n_nodes, n)
+    _check_periodic(system)
     element = _element(n_nodes, nodes)
     edges = np.linspace(0.0, system.period, n_elements + 1)
     big, rhs = _element_matrices(system, edges, element)
@@ -395,6 +429,19 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     states = _solve(matrix, vector, "periodic", n_nodes, nodes).reshape(distinct, 2 * n)
     states = np.concatenate([states, states[:1]])
     return _result(system, edges, element, states, nodes=nodes, periodic=True)
+
+
+def _check_periodic(system):
+    """Refuse coefficients whose values at 0 and T differ: they are not periodic with the system's period."""
+    # the ends, and seven points spread by the golden ratio (never all on a harmonic's zeros) to set the scale
+    inner = np.mod(0.6180339887498949 * np.arange(1, 8), 1.0)
+    sample = system.at(system.period * np.concatenate([[0.0], inner, [1.0]]))
+    for name, values in zip(("mass", "damping", "stiffness", "forcing"), sample, strict=True):
+        scale = max(float(np.max(np.abs(values))), 1e-300)
+        gap = float(np.max(np.abs(values[-1] - values[0])))
+        if gap > 1e-8 * scale:
+            raise ValueError(f"{name} is not periodic with the system's period T = {system.period:g}: its values at "
+                             f"psi = 0 and psi = T differ by {gap:.3g} (give the period of the coefficients)")
 
 
 def _initial_state(value, name, n):

@@ -463,3 +463,20 @@ def test_time_response_is_a_frozen_record():
     assert isinstance(r, TimeResponse)
     with pytest.raises(AttributeError):
         r.n_nodes = 3
+
+
+def test_elements_too_long_for_the_system_warn():
+    # q'' + 400 q = sin 20 psi (a hostile review's case): rate |s| = 20, 4 elements of degree 16 give h|s| = 31 > 16
+    fast = PeriodicSystem(1.0, 0.01, 400.0, lambda p: np.sin(20 * p))
+    with pytest.warns(timefe.ResolutionWarning, match="use at least 8 elements"):
+        timefe.periodic_response(fast)
+    with pytest.warns(timefe.ResolutionWarning, match="too long"):
+        timefe.initial_value_response(PeriodicSystem(1.0, 0.0, 1.0), q0=1.0, v0=0.0, t_end=100.0, n_elements=10)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", timefe.ResolutionWarning)   # resolved: no warning
+        timefe.periodic_response(fast, n_elements=12)
+
+
+def test_coefficients_not_periodic_with_the_period_are_refused():
+    with pytest.raises(ValueError, match="forcing is not periodic with the system's period T = 1"):
+        timefe.periodic_response(PeriodicSystem(1.0, 0.2, 3.0, np.sin, period=1.0))

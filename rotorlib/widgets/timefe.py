@@ -1,5 +1,7 @@
 """Explorer of the time-element pages (book Sections 3.7-3.8): compute one frame, then draw it."""
 
+import warnings
+
 import numpy as np
 
 __all__ = ["time_element_explorer"]
@@ -45,15 +47,19 @@ def time_element_explorer(fig, *, n_nodes, n_elements=1, n_harmonics=3, nodes="e
     """
     from .. import _validation as _v
     from .. import plotting
-    from ..timefe import periodic_response
+    from ..timefe import ResolutionWarning, periodic_response
 
     n_harmonics = _v.bounded_int(n_harmonics, "n_harmonics", 1, 10)
     system, exact = _book_example(n_harmonics)
-    response = periodic_response(system, n_elements=n_elements, n_nodes=n_nodes, nodes=nodes)
+    with warnings.catch_warnings(record=True) as caught:   # shown in the title rather than as a log line
+        warnings.simplefilter("always", ResolutionWarning)
+        response = periodic_response(system, n_elements=n_elements, n_nodes=n_nodes, nodes=nodes)
+    coarse = any(issubclass(w.category, ResolutionWarning) for w in caught)
     psi = np.linspace(0.0, 2 * np.pi, 721)
     approximate = response.evaluate(psi)
     error = float(np.max(np.abs(approximate - exact(psi))))
     title = (f"{n_elements} element{'s' if n_elements > 1 else ''} × {n_nodes} {nodes} nodes, "
-             f"{n_harmonics} harmonic{'s' if n_harmonics > 1 else ''}: max error {error:.1e}")
+             f"{n_harmonics} harmonic{'s' if n_harmonics > 1 else ''}: max error {error:.1e}"
+             + (" (elements too long)" if coarse else ""))
     return plotting.time_element_frame(fig, psi, exact(psi), approximate, response.psi, response.displacement[0],
                                        title=title)
