@@ -85,7 +85,7 @@ def _check_output(out, shape, t):
             raise ValueError(f"fun(t, y) returned shape {array.shape}, expected {shape} (the shape of y0) "
                              f"at t = {t!r}")
         array = array.reshape(1)
-    return array.astype(float, copy=False)
+    return array.astype(float)   # always a copy (see _march)
 
 
 def _march(fun, t0, y0, step, n_steps, t_end, save_every):
@@ -95,7 +95,7 @@ def _march(fun, t0, y0, step, n_steps, t_end, save_every):
     def f(t, y):
         out = fun(t, y)
         if type(out) is np.ndarray and out.shape == shape and out.dtype.kind == "f":
-            return out   # the fast path: every check below is for the unusual output
+            return out.astype(float)   # a copy: fun may return the same buffer at every call
         return _check_output(out, shape, t)
 
     n_saved = n_steps // save_every + 1 + (n_steps % save_every != 0)

@@ -273,3 +273,16 @@ def test_rk4_system_bad_input_is_named(kwargs, error, words):
     with pytest.raises(error) as info:
         rk4_system(args.pop("system"), **args)
     assert words in str(info.value)
+
+
+def test_a_fun_that_reuses_its_output_buffer_is_safe():
+    # a hostile review's case: fun writes dy/dt into one buffer and returns it at every call; the stages must not
+    # alias it (exact: y' = -y from 1 gives e^-1)
+    buf = np.zeros(1)
+
+    def fun(t, y):
+        buf[0] = -y[0]
+        return buf
+
+    out = rk4(fun, (0.0, 1.0), 1.0, step=0.1)
+    assert out.y[0, -1] == pytest.approx(np.exp(-1.0), rel=1e-6)   # RK4 error at h = 0.1: ~3e-7
