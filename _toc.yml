@@ -22,6 +22,12 @@ parts:
       - file: chapters/ch02_fem/11_shape_functions
       - file: chapters/ch02_fem/12_rotating_beam
       - file: chapters/ch02_fem/13_aero_loads
+  - caption: "Chapter 3: Finite elements in time"
+    chapters:
+      - file: chapters/ch03_time_fe/14_time_element
+      - file: chapters/ch03_time_fe/15_coupled_periodic
+      - file: chapters/ch03_time_fe/16_nodes_harmonics
+      - file: chapters/ch03_time_fe/17_rk4
   - caption: Back matter
     chapters:
       - file: chapters/validation/validation_report

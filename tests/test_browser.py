@@ -34,6 +34,10 @@ PAGES = {
     "chapters/ch02_fem/11_shape_functions.html": {"math": True, "figures": True, "widgets": False},
     "chapters/ch02_fem/12_rotating_beam.html": {"math": True, "figures": True, "widgets": True},
     "chapters/ch02_fem/13_aero_loads.html": {"math": True, "figures": True, "widgets": False},
+    "chapters/ch03_time_fe/14_time_element.html": {"math": True, "figures": True, "widgets": False},
+    "chapters/ch03_time_fe/15_coupled_periodic.html": {"math": True, "figures": True, "widgets": False},
+    "chapters/ch03_time_fe/16_nodes_harmonics.html": {"math": True, "figures": True, "widgets": True},
+    "chapters/ch03_time_fe/17_rk4.html": {"math": True, "figures": True, "widgets": False},
     "chapters/validation/validation_report.html": {"math": False, "figures": False, "widgets": False},
     "book/errata.html": {"math": True, "figures": False, "widgets": False},
 }
