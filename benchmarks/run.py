@@ -36,7 +36,9 @@ def benchmark(name, target_ratio=None, target_seconds=None):
 
 def best_of(func, repeat):
     timer = timeit.Timer(func)
-    number, _ = timer.autorange()
+    number, first = timer.autorange()
+    if first / number > 2.0:   # a run of seconds: the machine's jitter is small against it, one more run will do
+        return min(first / number, timer.timeit(number=1))
     return min(timer.repeat(repeat=repeat, number=number)) / number
 
 
@@ -117,14 +119,124 @@ def campbell_sweep():
     return candidate, baseline, check
 
 
+def _periodic_ten_dof():
+    """10 DOF, M = I, ζ from 0.05 to 0.02 on ω = 1.3..6.2 /rev (no integers or half-integers), K(ψ) = diag(ω²)
+    + 0.2 cos ψ S (S tridiagonal), forcing in 1P, 2P and 3P: min ζω = 0.065, so a transient falls by e^{-0.41} a rev.
+    """
+    n = 10
+    w = np.array([1.3, 1.65, 1.85, 2.2, 2.65, 3.15, 3.7, 4.35, 5.2, 6.2])
+    zeta = np.linspace(0.05, 0.02, n)
+    coupling = 0.2 * (np.eye(n) + 0.5 * (np.eye(n, k=1) + np.eye(n, k=-1)))
+    b1, b2, b3 = np.linspace(1.0, 0.5, n), np.linspace(0.3, 1.0, n), 0.5 * np.cos(np.arange(n))
+    return rl.periodic.PeriodicSystem(np.eye(n), np.diag(2 * zeta * w),
+                                      lambda psi: np.diag(w**2) + np.cos(psi) * coupling,
+                                      lambda psi: b1 * np.sin(psi) + b2 * np.cos(2 * psi) + b3 * np.sin(3 * psi))
+
+
+def _shooting_reference(system, psi):
+    """q(psi) on the periodic orbit by shooting: monodromy and particular solution over one period with scipy's
+    DOP853 (rtol 1e-13), fixed point x* = (I - Φ)⁻¹ g, then x* marched again to the times ``psi``."""
+    from scipy.integrate import solve_ivp
+
+    n, period = system.n_dof, system.period
+
+    def rhs(p, x):   # x holds 2n+1 columns: Φ, then the particular solution from rest
+        x = x.reshape(2 * n, -1)
+        coefficients = system.at(p)
+        out = system.state_matrix(p) @ x
+        out[n:, -1] += np.linalg.solve(coefficients.mass, coefficients.forcing)
+        return out.ravel()
+
+    start = np.hstack([np.eye(2 * n), np.zeros((2 * n, 1))]).ravel()
+    end = solve_ivp(rhs, (0.0, period), start, method="DOP853", rtol=1e-13, atol=1e-15).y[:, -1]
+    end = end.reshape(2 * n, 2 * n + 1)
+    fixed = np.linalg.solve(np.eye(2 * n) - end[:, :-1], end[:, -1])
+
+    def rhs_state(p, x):
+        coefficients = system.at(p)
+        return system.state_matrix(p) @ x + np.concatenate([np.zeros(n), np.linalg.solve(coefficients.mass,
+                                                                                         coefficients.forcing)])
+
+    return solve_ivp(rhs_state, (0.0, period), fixed, method="DOP853", rtol=1e-13, atol=1e-15, t_eval=psi).y[:n]
+
+
+def _rk4_revolution_map(system, steps):
+    """RK4's own one-revolution map x -> P x + g (``steps`` steps): its fixed point is the periodic orbit RK4
+    converges to, P^k the transient after k revolutions."""
+    n, h = system.n_dof, system.period / steps
+    psi = np.arange(2 * steps + 1) * (h / 2)
+    coefficients = system.at(psi)
+    a, f = system.state_matrix(psi), np.linalg.solve(coefficients.mass, coefficients.forcing[:, :, None])[:, :, 0]
+    x = np.hstack([np.eye(2 * n), np.zeros((2 * n, 1))])
+
+    def slope(k, x):
+        out = a[k] @ x
+        out[n:, -1] += f[k]
+        return out
+
+    for i in range(steps):
+        k1 = slope(2 * i, x)
+        k2 = slope(2 * i + 1, x + h / 2 * k1)
+        k3 = slope(2 * i + 1, x + h / 2 * k2)
+        k4 = slope(2 * i + 2, x + h * k3)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x[:, :-1], x[:, -1]
+
+
+@benchmark("10-DOF periodic response: time elements vs RK4 from rest to equal accuracy",
+           target_ratio=10.0)
+def periodic_response_vs_rk4():
+    system = _periodic_ten_dof()
+    n, period, samples = system.n_dof, system.period, 64
+    psi = np.arange(samples + 1) * (period / samples)
+    reference = _shooting_reference(system, psi)
+    scale = np.max(np.abs(reference))
+
+    def error(q):
+        return np.max(np.abs(q - reference)) / scale
+
+    def candidate():
+        return rl.timefe.periodic_response(system)   # the defaults: 4 elements x 17 Lobatto nodes
+
+    fe_error = error(candidate().evaluate(psi))
+    # RK4's settings, the cheapest that reach fe_error: the step from the h^4 law, checked on RK4's own periodic
+    # orbit (half the budget), the revolutions from its own transient P^k x* (a quarter)
+    probe = 1024
+    p_map, g = _rk4_revolution_map(system, probe)
+    fixed = np.linalg.solve(np.eye(2 * n) - p_map, g)
+    orbit = rl.integrate.rk4_system(system, q0=fixed[:n], v0=fixed[n:], t_end=period, step=period / probe,
+                                    save_every=probe // samples)
+    steps = samples * math.ceil(probe * (error(orbit.y[:n]) / (fe_error / 2)) ** 0.25 / samples)
+    if not probe <= steps <= 100_000:
+        raise RuntimeError(f"RK4 would need {steps} steps/rev to match the time elements' {fe_error:.1e}: check both")
+    p_map, g = _rk4_revolution_map(system, steps)
+    transient, revolutions = -np.linalg.solve(np.eye(2 * n) - p_map, g), 0
+    while np.max(np.abs(transient[:n])) / scale > fe_error / 4 and revolutions < 1000:
+        transient, revolutions = p_map @ transient, revolutions + 1
+
+    def baseline():   # from rest, revolutions + 1 of them; the last one is the answer
+        return rl.integrate.rk4_system(system, q0=np.zeros(n), v0=np.zeros(n), t_end=(revolutions + 1) * period,
+                                       step=period / steps, save_every=steps // samples)
+
+    def check():
+        rk4_error = error(baseline().y[:n, -(samples + 1):])
+        return (f"relative error vs shooting (DOP853 rtol 1e-13): time elements {fe_error:.1e}, RK4 {rk4_error:.1e} "
+                f"with {steps} steps/rev x {revolutions + 1} revs")
+
+    return candidate, baseline, check
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats")
+    parser.add_argument("-k", metavar="TEXT", default="", help="run only the benchmarks whose name contains TEXT")
     args = parser.parse_args(argv)
     repeat = 2 if args.quick else 5
     failed = False
     print(f"{'benchmark':78s} {'time':>11s} {'baseline':>11s} {'speed-up':>9s}  {'target':>8s}")
     for name, func, target, seconds in BENCHMARKS:
+        if args.k not in name:
+            continue
         candidate, baseline, check = func()
         diff = check()
         t_new, t_base = best_of(candidate, repeat), best_of(baseline, repeat)
@@ -132,8 +244,9 @@ def main(argv=None):
         ok = (target is None or ratio >= target) and (seconds is None or t_new < seconds)
         failed |= not ok
         goal = f">= {target:g}x" if target else f"< {seconds:g} s" if seconds else "-"
+        note = diff if isinstance(diff, str) else f"max difference {diff:.1e}"   # a check may describe itself
         print(f"{name:78s} {t_new * 1e3:9.2f}ms {t_base * 1e3:9.1f}ms {ratio:8.1f}x  {goal:>8s} "
-              f"{'ok' if ok else 'MISSED'}   (max difference {diff:.1e})")
+              f"{'ok' if ok else 'MISSED'}   ({note})")
     return 1 if failed else 0
 
 
