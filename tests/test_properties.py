@@ -7,12 +7,13 @@ numeric argument with the same requirement. A meta-test keeps the registry
 complete.
 """
 
+import math
 import warnings
 
 import numpy as np
 import pytest
 import registry
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import settings as hsettings
 from hypothesis import strategies as st
 
@@ -66,6 +67,9 @@ ANY_NUMBER = (st.floats(allow_nan=True, allow_infinity=True) | st.integers(-(2**
 def _any_number(entry, argument, value):
     if argument in entry.counts and isinstance(value, int) and abs(value) > registry.HUGE_COUNT:
         value = registry.HUGE_COUNT
+    if argument in entry.costly and isinstance(value, (int, float)) and math.isfinite(value) and value > 0:
+        low, high = entry.costly[argument]
+        assume(low <= value <= high)   # outside: a valid call whose only problem would be its run time
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         assert registry.outcome(entry, argument, value) in (registry.NAMED, registry.FINITE)

@@ -56,6 +56,9 @@ class Entry:
         Argument name -> why it is not mutated (for example a plotting Axes).
     allow_inf
         The result may hold infinities by design (say why in a comment).
+    costly
+        Argument name -> (low, high): hypothesis draws of a *valid* value outside this range would only cost
+        time (a million Python-level steps, say); such draws are skipped. The fixed mutations still try them.
     draws
         The call draws a matplotlib figure (tens of ms each): the hypothesis test
         gives it fewer examples, so the suite stays fast.
@@ -69,6 +72,7 @@ class Entry:
     skip: dict = field(default_factory=dict)
     allow_inf: bool = False
     draws: bool = False
+    costly: dict = field(default_factory=dict)
 
     @property
     def name(self):

@@ -20,11 +20,12 @@ _SYSTEM = PeriodicSystem(np.diag([3.0, 4.0]), lambda psi: np.array([[1.0, 0.2], 
                          np.diag([5.0, 9.0]), lambda psi: np.array([np.sin(psi), np.cos(psi)]))
 
 ENTRIES = [
+    # a tiny step or a long span is valid and only slow (Python-level steps): hypothesis skips those draws
     Entry(rk4, dict(fun=_decay, t_span=[0.0, 2.0], y0=np.array([1.0, -0.5]), step=0.25, save_every=2),
-          counts=("save_every",)),
+          counts=("save_every",), costly={"step": (1e-3, np.inf)}),
     Entry(rk4_system, dict(system=_SYSTEM, q0=np.array([0.1, 0.0]), v0=np.array([0.0, -0.2]), t_end=3.0, step=0.25,
                            save_every=3),
-          counts=("save_every",)),
+          counts=("save_every",), costly={"step": (1e-3, np.inf), "t_end": (0.0, 100.0)}),
     Entry(RK4Result, dict(t=None, y=None, step=None, last_step=None, n_steps=None, nfev=None),
           skip=dict.fromkeys(("t", "y", "step", "last_step", "n_steps", "nfev"), _RECORD)),
 ]
