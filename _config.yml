@@ -40,7 +40,8 @@ sphinx:
   config:
     # Offline pages: MathJax and the widget manager are served from the book
     # itself (fetched by `python book/vendor.py`), not from CDNs.
-    html_static_path: [book/_vendor/static]
+    html_static_path: [book/_vendor/static, book/_css]
+    html_css_files: [companion.css]   # printed check lines wrap (book/_css)
     mathjax_path: mathjax/tex-chtml.js
     nb_ipywidgets_js: {}   # the vendored manager is added by book/_ext/companion.py
     bibtex_reference_style: author_year

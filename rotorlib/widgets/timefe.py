@@ -58,8 +58,7 @@ def time_element_explorer(fig, *, n_nodes, n_elements=1, n_harmonics=3, nodes="e
     psi = np.linspace(0.0, 2 * np.pi, 721)
     approximate = response.evaluate(psi)
     error = float(np.max(np.abs(approximate - exact(psi))))
-    title = (f"{n_elements} element{'s' if n_elements > 1 else ''} × {n_nodes} {nodes} nodes, "
-             f"{n_harmonics} harmonic{'s' if n_harmonics > 1 else ''}: max error {error:.1e}"
+    title = (f"{n_elements} × {n_nodes} {nodes} nodes, N = {n_harmonics}: error {error:.1e}"
              + (" (elements too long)" if coarse else ""))
     return plotting.time_element_frame(fig, psi, exact(psi), approximate, response.psi, response.displacement[0],
                                        title=title)
