@@ -261,7 +261,7 @@ def _element_matrices(system, edges, element):
     big[:, :, n:, :, n:] = np.einsum("eij,rc->eirjc", nn.sum(axis=1), eye)
     rhs = np.zeros((h.size, p, 2 * n))
     rhs[:, :, :n] = np.einsum("eg,gi,egr->eir", wq, element.n, forcing, optimize=True)
-    _check_resolution(mass, damping, stiffness, h, p)
+    _check_resolution(system, psi.ravel(), h, p)
     return big, rhs
 
 
@@ -275,16 +275,10 @@ class ResolutionWarning(RuntimeWarning):
 RESOLUTION = 1.0
 
 
-def _check_resolution(mass, damping, stiffness, h, p):
+def _check_resolution(system, psi, h, p):
     """Warn when h |s| exceeds RESOLUTION * (p - 1) for an eigenvalue s of the state matrix at some point."""
-    n = mass.shape[-1]
-    flat = (a.reshape(-1, n, n) for a in (mass, damping, stiffness))
-    mass, damping, stiffness = flat
-    step = max(1, mass.shape[0] // 64)                    # a subsample of the quadrature points is enough
-    m, c, k = mass[::step], damping[::step], stiffness[::step]
-    lower = -np.linalg.solve(m, np.concatenate([k, c], axis=-1))
-    upper = np.broadcast_to(np.concatenate([np.zeros((n, n)), np.eye(n)], axis=-1), lower.shape)
-    fastest = float(np.max(np.abs(np.linalg.eigvals(np.concatenate([upper, lower], axis=-2)))))
+    sample = psi[:: max(1, psi.size // 64)]                   # a subsample of the quadrature points is enough
+    fastest = float(np.max(np.abs(np.linalg.eigvals(system.state_matrix(sample)))))
     if np.max(h) * fastest > RESOLUTION * (p - 1):
         needed = int(np.ceil(np.sum(h) * fastest / (RESOLUTION * (p - 1))))
         warnings.warn(f"the time elements are too long for this system: its fastest free motion has rate "
