@@ -42,8 +42,8 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("aero", "beams", "fem", "flap", "integrate", "periodic", "plotting", "results", "timefe", "vibration",
-               "widgets")
+_SUBMODULES = ("aero", "beams", "fem", "flap", "integrate", "periodic", "plotting", "results", "stability", "timefe",
+               "vibration", "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 
 

@@ -12,12 +12,15 @@ import numpy as np
 __all__ = [
     "BeamModes",
     "CampbellDiagram",
+    "EigenStability",
+    "FloquetResult",
     "FrequencyResponse",
     "InflowSolution",
     "LinearInflow",
     "ModalAnalysis",
     "PeriodicResponse",
     "RK4Result",
+    "RootLocus",
     "TimeResponse",
     "fourier_series",
 ]
@@ -536,3 +539,133 @@ class RK4Result:
     last_step: float
     n_steps: int
     nfev: int
+
+
+@dataclass(frozen=True, eq=False)
+class EigenStability:
+    r"""Eigenvalues of a constant state matrix (from :func:`rotorlib.stability.eigen_stability`).
+
+    Attributes
+    ----------
+    eigenvalues : ndarray of complex, shape (n,)
+        λ, by decreasing real part, then decreasing imaginary part.
+    tolerance : float
+        Relative tolerance of :attr:`is_stable`.
+    """
+
+    eigenvalues: np.ndarray
+    tolerance: float
+
+    @property
+    def damping_rates(self):
+        """Re λ (negative: decaying)."""
+        return self.eigenvalues.real
+
+    @property
+    def frequencies(self):
+        """Im λ (rad per unit time)."""
+        return self.eigenvalues.imag
+
+    @property
+    def damping_ratios(self):
+        r"""ζ = −Re λ / |λ|; ζ = 0 for λ = 0 (neither growing nor decaying)."""
+        size = np.abs(self.eigenvalues)
+        return np.divide(-self.eigenvalues.real, size, out=np.zeros(size.shape), where=size > 0)
+
+    @property
+    def is_stable(self):
+        """Every Re λ < −tolerance · max(1, max|λ|) (asymptotic stability; a zero or imaginary root is not)."""
+        scale = max(1.0, float(np.max(np.abs(self.eigenvalues))))
+        return bool(np.all(self.eigenvalues.real < -self.tolerance * scale))
+
+    def plot(self, ax=None):
+        """Plot the eigenvalues in the complex plane.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        """
+        from . import plotting
+
+        return plotting.eigenvalue_plane(self, ax=ax)
+
+
+@dataclass(frozen=True, eq=False)
+class RootLocus:
+    """Eigenvalues along a parameter, tracked by continuity (from :func:`rotorlib.stability.root_locus`).
+
+    Attributes
+    ----------
+    parameter_values : ndarray, shape (m,)
+        The parameter values p.
+    eigenvalues : ndarray of complex, shape (m, n)
+        Column j is one branch λ_j(p).
+    """
+
+    parameter_values: np.ndarray
+    eigenvalues: np.ndarray
+
+    def plot(self, ax=None):
+        """Plot each branch in the complex plane, with the parameter marked along it.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        """
+        from . import plotting
+
+        return plotting.root_locus_plot(self, ax=ax)
+
+
+@dataclass(frozen=True, eq=False)
+class FloquetResult:
+    r"""Floquet analysis over one period (from :func:`rotorlib.stability.floquet`).
+
+    Attributes
+    ----------
+    transition_matrix : ndarray, shape (n, n)
+        Φ(T, 0).
+    multipliers : ndarray of complex, shape (n,)
+        Eigenvalues of Φ, by decreasing modulus (then decreasing imaginary part).
+    period : float
+        T.
+    method : str
+        The method used.
+    tolerance : float
+        Margin of :attr:`is_stable`.
+    """
+
+    transition_matrix: np.ndarray
+    multipliers: np.ndarray
+    period: float
+    method: str
+    tolerance: float
+
+    @property
+    def exponents(self):
+        r"""Characteristic exponents log(multipliers)/T = η + iω (principal branch).
+
+        The imaginary part ω is defined only modulo 2π/T (the multiplier fixes ωT up to 2π); the principal
+        branch gives ω in (−π/T, π/T].
+        """
+        with np.errstate(divide="ignore"):
+            return np.log(self.multipliers) / self.period
+
+    @property
+    def is_stable(self):
+        """Every |multiplier| < 1 − tolerance."""
+        return bool(np.all(np.abs(self.multipliers) < 1.0 - self.tolerance))
+
+    def plot(self, ax=None):
+        """Plot the multipliers and the unit circle.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        """
+        from . import plotting
+
+        return plotting.floquet_multipliers(self, ax=ax)

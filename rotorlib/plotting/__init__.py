@@ -20,6 +20,7 @@ from .frames import (
     time_element_frame,
     two_dof_frame,
 )
+from .stability import eigenvalue_plane, floquet_multipliers, root_locus_plot
 from .timefe import time_fe_response
 from .vibration import beam_modes, frequency_response, mode_components, time_response
 
@@ -30,12 +31,15 @@ __all__ = [
     "beam_modes",
     "campbell_diagram",
     "disk_map",
+    "eigenvalue_plane",
     "flap_frame",
+    "floquet_multipliers",
     "forced_vibration_frame",
     "free_vibration_frame",
     "frequency_response",
     "inflow_frame",
     "mode_components",
+    "root_locus_plot",
     "rotating_beam_frame",
     "style",
     "time_element_frame",

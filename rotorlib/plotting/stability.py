@@ -1,0 +1,104 @@
+"""Plots for stability (book Chapter 4): eigenvalues, root loci, Floquet multipliers."""
+
+import numpy as np
+
+from ._base import _axes, _instance
+
+__all__ = ["eigenvalue_plane", "floquet_multipliers", "root_locus_plot"]
+
+#: Parameter values written along each branch of a root locus.
+LABELS_PER_BRANCH = 3
+
+
+def _frame(ax, title):
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.axvline(0.0, color="0.6", lw=0.6)
+    ax.set_xlabel("Re λ (damping rate)")
+    ax.set_ylabel("Im λ (frequency)")
+    ax.set_title(title)
+    return ax
+
+
+def eigenvalue_plane(result, *, ax=None):
+    """Plot the eigenvalues of an :class:`~rotorlib.results.EigenStability` in the complex plane.
+
+    Parameters
+    ----------
+    result : EigenStability
+        From :func:`rotorlib.stability.eigen_stability`.
+    ax : matplotlib Axes, optional
+        The Axes to draw on; a new figure's Axes when None.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    from ..results import EigenStability
+
+    _instance(result, EigenStability, "result")
+    ax = _axes(ax)
+    lam = result.eigenvalues
+    ax.plot(lam.real, lam.imag, "x", ms=8, mew=2, color="C3" if not result.is_stable else "C0")
+    return _frame(ax, "eigenvalues: " + ("stable" if result.is_stable else "not stable"))
+
+
+def root_locus_plot(result, *, ax=None):
+    """Plot each tracked branch of a :class:`~rotorlib.results.RootLocus`, with parameter values along it.
+
+    Parameters
+    ----------
+    result : RootLocus
+        From :func:`rotorlib.stability.root_locus`.
+    ax : matplotlib Axes, optional
+        The Axes to draw on; a new figure's Axes when None.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    from ..results import RootLocus
+
+    _instance(result, RootLocus, "result")
+    ax = _axes(ax)
+    p, lam = result.parameter_values, result.eigenvalues
+    marks = np.unique(np.linspace(0, p.size - 1, LABELS_PER_BRANCH).round().astype(int))
+    for j in range(lam.shape[1]):
+        branch = lam[:, j]
+        line, = ax.plot(branch.real, branch.imag, "-", lw=1.2)
+        ax.plot(branch.real[0], branch.imag[0], "o", color=line.get_color(), ms=4)
+        ax.plot(branch.real[-1], branch.imag[-1], "x", color=line.get_color(), ms=6)
+        for k in marks:
+            ax.annotate(f"{p[k]:.3g}", (branch.real[k], branch.imag[k]), fontsize="x-small",
+                        textcoords="offset points", xytext=(3, 3))
+    return _frame(ax, "root locus (o first, x last parameter value)")
+
+
+def floquet_multipliers(result, *, ax=None):
+    """Plot the multipliers of a :class:`~rotorlib.results.FloquetResult` and the unit circle.
+
+    Parameters
+    ----------
+    result : FloquetResult
+        From :func:`rotorlib.stability.floquet`.
+    ax : matplotlib Axes, optional
+        The Axes to draw on; a new figure's Axes when None.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    from ..results import FloquetResult
+
+    _instance(result, FloquetResult, "result")
+    ax = _axes(ax)
+    t = np.linspace(0.0, 2.0 * np.pi, 241)
+    ax.plot(np.cos(t), np.sin(t), color="0.5", lw=0.8)
+    mu = result.multipliers
+    ax.plot(mu.real, mu.imag, "x", ms=8, mew=2, color="C0" if result.is_stable else "C3")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.axvline(0.0, color="0.6", lw=0.6)
+    ax.set_xlabel("Re μ")
+    ax.set_ylabel("Im μ")
+    ax.set_title(f"Floquet multipliers ({result.method}): " + ("stable" if result.is_stable else "not stable"))
+    return ax

@@ -1,0 +1,71 @@
+"""Registry entries: rotorlib.stability (chapter 4), its result records and their plots."""
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from rotorlib import plotting
+from rotorlib import stability as st
+from rotorlib.results import EigenStability, FloquetResult, RootLocus
+
+from . import Entry
+from .periodic import _system
+
+_RECORD = "a record: stores computed values"
+_FIG = Figure(figsize=(2.0, 1.5))
+_AX = _FIG.add_subplot()
+_M, _C, _K = np.diag([3.0, 4.0]), np.array([[1.0, 2.0], [3.0, 4.0]]), np.array([[5.0, 0.0], [0.0, 9.0]])
+_A = st.state_matrix(_M, _C, _K)
+
+
+def _build(p):
+    return st.state_matrix(1.0, p, 1.0)
+
+
+def _mathieu(t):
+    return np.array([[0.0, 1.0], [-(1.0 - 2.0 * np.cos(2.0 * t)), 0.0]])
+
+
+def _cleared(draw):
+    def call(**kw):
+        if len(_AX.get_children()) > 200:
+            _AX.cla()
+        return draw(**kw)
+    return call
+
+
+def _eigen():
+    return st.eigen_stability(_A)
+
+
+def _locus():
+    return st.root_locus(_build, np.linspace(0.0, 3.0, 5))
+
+
+def _floquet():
+    return st.floquet(_mathieu, np.pi)
+
+
+_PLOT = "a plotting Axes"
+ENTRIES = [
+    Entry(st.state_matrix, dict(mass=_M, damping=_C, stiffness=_K)),
+    Entry(st.eigen_stability, dict(state=_A)),
+    Entry(st.root_locus, dict(build=_build, parameter_values=np.linspace(0.0, 3.0, 5))),
+    Entry(st.floquet, dict(system=_mathieu, period=np.pi, method="piecewise-exponential", n_steps=16),
+          counts=("n_steps",), costly={"n_steps": (1, 20_000)}),
+    Entry(st.floquet, dict(system=_system(), period=None, method="dop853", n_steps=None),
+          call=lambda **kw: st.floquet(**kw)),
+    Entry(EigenStability, dict(eigenvalues=None, tolerance=None), skip=dict.fromkeys(("eigenvalues", "tolerance"),
+                                                                                      _RECORD)),
+    Entry(RootLocus, dict(parameter_values=None, eigenvalues=None),
+          skip=dict.fromkeys(("parameter_values", "eigenvalues"), _RECORD)),
+    Entry(FloquetResult, dict.fromkeys(("transition_matrix", "multipliers", "period", "method", "tolerance")),
+          skip=dict.fromkeys(("transition_matrix", "multipliers", "period", "method", "tolerance"), _RECORD)),
+    Entry(EigenStability.plot, dict(ax=_AX), call=_cleared(lambda **kw: _eigen().plot(**kw)), draws=True),
+    Entry(RootLocus.plot, dict(ax=_AX), call=_cleared(lambda **kw: _locus().plot(**kw)), draws=True),
+    Entry(FloquetResult.plot, dict(ax=_AX), call=_cleared(lambda **kw: _floquet().plot(**kw)), draws=True),
+    Entry(plotting.eigenvalue_plane, dict(result=_eigen(), ax=_AX),
+          call=_cleared(plotting.eigenvalue_plane), draws=True),
+    Entry(plotting.root_locus_plot, dict(result=_locus(), ax=_AX), call=_cleared(plotting.root_locus_plot), draws=True),
+    Entry(plotting.floquet_multipliers, dict(result=_floquet(), ax=_AX),
+          call=_cleared(plotting.floquet_multipliers), draws=True),
+]

@@ -1,0 +1,179 @@
+"""rotorlib.stability: state matrices, eigen-stability, tracked root loci, Floquet analysis (book Ch. 4)."""
+
+import numpy as np
+import pytest
+import scipy.special
+
+from rotorlib import stability as st
+from rotorlib.flap import FlappingBlade, hover_flap_roots
+from rotorlib.periodic import PeriodicSystem
+
+
+def mathieu(a, q):
+    """State matrix of y'' + (a - 2q cos 2t) y = 0 (period pi)."""
+    return lambda t: np.array([[0.0, 1.0], [-(a - 2.0 * q * np.cos(2.0 * t)), 0.0]])
+
+
+# --- constant coefficients -------------------------------------------------------------------------------------
+
+def test_state_matrix_and_eigen_stability_closed_form():
+    m, c, k = 2.0, 0.6, 5.0
+    a = st.state_matrix(m, c, k)
+    np.testing.assert_allclose(a, [[0.0, 1.0], [-k / m, -c / m]], rtol=0, atol=1e-15)  # reference: [[0,1],[-k/m,-c/m]]
+    r = st.eigen_stability(a)
+    root = np.sqrt(complex(c * c - 4 * m * k))
+    expected = np.array([(-c + root) / (2 * m), (-c - root) / (2 * m)])  # closed form λ = (−c ± √(c²−4mk))/2m
+    np.testing.assert_allclose(r.eigenvalues, expected, rtol=1e-13)
+    assert r.eigenvalues[0].imag > 0  # sorting rule: +iω first within a pair
+    np.testing.assert_allclose(r.damping_rates, -c / (2 * m), rtol=1e-13)
+    np.testing.assert_allclose(r.damping_ratios, c / (2 * np.sqrt(m * k)), rtol=1e-13)  # ζ = c / 2√(mk)
+    assert r.is_stable
+    assert not st.eigen_stability(st.state_matrix(m, -c, k)).is_stable
+    assert not st.eigen_stability(st.state_matrix(m, 0.0, k)).is_stable  # undamped: not asymptotically stable
+    np.testing.assert_array_equal(st.eigen_stability(np.zeros((2, 2))).damping_ratios, [0.0, 0.0])
+
+
+def test_state_matrix_two_dof_solves_with_mass():
+    m = np.array([[2.0, 0.5], [0.5, 1.0]])
+    c = np.array([[0.1, 0.0], [0.0, 0.2]])
+    k = np.array([[3.0, -1.0], [-1.0, 1.0]])
+    a = st.state_matrix(m, c, k)
+    x = np.array([0.3, -0.2, 0.7, 0.1])
+    # reference: the second-order equation itself, M q'' = -(C q' + K q)
+    np.testing.assert_allclose(m @ (a @ x)[2:], -(c @ x[2:] + k @ x[:2]), rtol=0, atol=1e-14)
+    np.testing.assert_array_equal((a @ x)[:2], x[2:])
+
+
+def test_eigenvalues_sorted_by_decreasing_real_part():
+    r = st.eigen_stability(np.diag([-3.0, 1.0, -0.5]))
+    np.testing.assert_array_equal(r.eigenvalues.real, [1.0, -0.5, -3.0])
+
+
+# --- root locus ------------------------------------------------------------------------------------------------
+
+def test_root_locus_tracks_crossing_branches():
+    rotate = np.array([[np.cos(0.4), -np.sin(0.4)], [np.sin(0.4), np.cos(0.4)]])
+    p = np.linspace(0.0, 1.0, 41)
+    r = st.root_locus(lambda s: rotate @ np.diag([s, 1.0 - s]) @ rotate.T, p)
+    # reference: the branches are exactly s and 1 - s; they cross at s = 0.5, where sorting would swap them
+    np.testing.assert_allclose(r.eigenvalues[:, 0].real, 1.0 - p, atol=1e-12)
+    np.testing.assert_allclose(r.eigenvalues[:, 1].real, p, atol=1e-12)
+    np.testing.assert_array_equal(r.parameter_values, p)
+
+
+def test_root_locus_complex_pair_follows_damping():
+    c = np.linspace(0.0, 1.0, 11)
+    r = st.root_locus(lambda d: st.state_matrix(1.0, d, 1.0), c)
+    expected = (-c + np.sqrt(c * c - 4.0 + 0j)) / 2.0  # closed form, the +iω root
+    np.testing.assert_allclose(r.eigenvalues[:, 0], expected, atol=1e-12)
+
+
+# --- Floquet -----------------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("q", [0.5, 1.0, 2.0, 5.0])
+def test_mathieu_transition_curves(q):
+    for kind, orders in (("a", (0, 1, 2)), ("b", (1, 2))):
+        for m in orders:
+            a = (scipy.special.mathieu_a if kind == "a" else scipy.special.mathieu_b)(m, q)
+            r = st.floquet(mathieu(a, q), np.pi)
+            # reference: scipy's characteristic values; on them the multipliers are a double (-1)^m
+            assert abs(np.trace(r.transition_matrix) - 2.0 * (-1) ** m) < 1e-8, (kind, m, q)
+
+
+def _damped_two_dof():
+    m = np.array([[2.0, 0.3], [0.3, 1.0]])
+    return PeriodicSystem(m, lambda psi: np.array([[0.4 + 0.2 * np.cos(psi), 0.1], [0.0, 0.3 + 0.1 * np.sin(2 * psi)]]),
+                          lambda psi: np.array([[3.0 + np.sin(psi), -1.0], [-1.0, 2.0]]), period=2 * np.pi)
+
+
+def test_liouville():
+    system = _damped_two_dof()
+    r = st.floquet(system)
+    mass = np.array([[2.0, 0.3], [0.3, 1.0]])
+    # tr A = -tr(M⁻¹C(ψ)); the cos ψ and sin 2ψ parts of C average to zero over 2π, so the integral is closed form
+    integral = -2 * np.pi * np.trace(np.linalg.solve(mass, [[0.4, 0.1], [0.0, 0.3]]))
+    assert abs(np.linalg.det(r.transition_matrix) / np.exp(integral) - 1.0) < 1e-12
+
+
+def test_piecewise_exponential_second_order():
+    system = _damped_two_dof()
+    exact = st.floquet(system).transition_matrix  # reference: DOP853 at rtol 1e-12
+    ks = np.array([16, 32, 64, 128, 256])
+    errors = [np.abs(st.floquet(system, method="piecewise-exponential", n_steps=int(k)).transition_matrix
+                     - exact).max() for k in ks]
+    slope = np.polyfit(np.log(2 * np.pi / ks), np.log(errors), 1)[0]
+    assert abs(slope - 2.0) < 0.2, slope
+
+
+def test_constant_coefficients_multipliers():
+    a = st.state_matrix(np.diag([1.0, 2.0]), np.array([[0.2, 0.1], [0.1, 0.3]]), np.array([[4.0, -1.0], [-1.0, 3.0]]))
+    period = 1.7
+    for method in st.METHODS:
+        r = st.floquet(lambda psi: a, period, method=method)
+        expected = np.exp(np.linalg.eigvals(a) * period)  # reference: μ = exp(λT), λ from numpy's eigvals
+        np.testing.assert_allclose(np.sort_complex(r.multipliers), np.sort_complex(expected), rtol=0, atol=1e-12)
+        assert r.period == period and r.method == method
+    assert np.all(np.diff(np.abs(r.multipliers)) <= 1e-15)
+
+
+def test_hover_flap_exponents_match_roots():
+    system = FlappingBlade(lock_number=8.0).system()
+    r = st.floquet(system)
+    roots = hover_flap_roots(8.0)  # reference: closed-form hover roots
+    step = 2 * np.pi / r.period  # the imaginary part is defined modulo 2π/T
+    for root in roots:
+        gap = r.exponents - root
+        gap = gap.real + 1j * (gap.imag - step * np.round(gap.imag / step))
+        assert np.min(np.abs(gap)) < 1e-10
+    assert r.is_stable
+    assert np.all(np.abs(r.exponents.imag) <= np.pi / r.period + 1e-15)
+
+
+def test_floquet_unstable_and_periodic_system_period():
+    r = st.floquet(mathieu(1.0, 1.0), np.pi)  # inside the first instability tongue (a=1, q=1)
+    assert not r.is_stable and np.abs(r.multipliers[0]) > 1
+    system = _damped_two_dof()
+    np.testing.assert_array_equal(st.floquet(system, 2 * np.pi).transition_matrix,
+                                  st.floquet(system).transition_matrix)
+
+
+def test_plots():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    st.eigen_stability(st.state_matrix(1.0, 0.2, 4.0)).plot()
+    st.root_locus(lambda d: st.state_matrix(1.0, d, 1.0), np.linspace(0, 3, 7)).plot()
+    st.floquet(mathieu(1.0, 1.0), np.pi).plot()
+    plt.close("all")
+
+
+# --- bad input ---------------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("call, exc, word", [
+    (lambda: st.state_matrix(np.zeros((2, 2)), np.eye(2), np.eye(2)), ValueError, "mass"),
+    (lambda: st.state_matrix(np.eye(2), np.eye(3), np.eye(2)), ValueError, "shape"),
+    (lambda: st.state_matrix(np.ones((2, 3)), np.eye(2), np.eye(2)), ValueError, "mass"),
+    (lambda: st.eigen_stability([[1.0, np.nan], [0.0, 1.0]]), ValueError, "state"),
+    (lambda: st.eigen_stability(np.ones((2, 3))), ValueError, "state"),
+    (lambda: st.root_locus(3.0, [1.0]), TypeError, "build"),
+    (lambda: st.root_locus(lambda p: np.eye(2), []), ValueError, "parameter_values"),
+    (lambda: st.root_locus(lambda p: np.eye(2) if p < 1 else np.eye(3), [0.0, 2.0]), ValueError, "p = 2"),
+    (lambda: st.floquet(mathieu(1, 1), np.pi, method="rk4"), ValueError, "piecewise-exponential"),
+    (lambda: st.floquet(mathieu(1, 1), np.pi, method="piecewise-exponential", n_steps=0), ValueError, "n_steps"),
+    (lambda: st.floquet(mathieu(1, 1), np.pi, method="piecewise-exponential", n_steps=10**9), ValueError, "n_steps"),
+    (lambda: st.floquet(mathieu(1, 1), np.pi, n_steps=10), ValueError, "n_steps"),
+    (lambda: st.floquet(mathieu(1, 1), 0.0), ValueError, "period"),
+    (lambda: st.floquet(mathieu(1, 1), -1.0), ValueError, "period"),
+    (lambda: st.floquet(mathieu(1, 1)), ValueError, "period"),
+    (lambda: st.floquet("A", 1.0), TypeError, "system"),
+    (lambda: st.floquet(lambda t: np.ones((2, 3)), 1.0), ValueError, "system"),
+    (lambda: st.floquet(lambda t: np.eye(2) * (np.nan if t > 0.5 else 1.0), 1.0), ValueError, "psi = 0.5"),
+    (lambda: st.floquet(lambda t: np.eye(2) if t < 0.5 else np.eye(3), 1.0, method="piecewise-exponential",
+                        n_steps=4), ValueError, "psi"),
+    (lambda: st.floquet(_damped_two_dof(), 3.0), ValueError, "period"),
+])
+def test_bad_input(call, exc, word):
+    with pytest.raises(exc, match=word):
+        call()
