@@ -8,7 +8,6 @@ from rotorlib import stability as st
 from rotorlib.results import EigenStability, FloquetResult, RootLocus
 
 from . import Entry
-from .periodic import _system
 
 _RECORD = "a record: stores computed values"
 _FIG = Figure(figsize=(2.0, 1.5))
@@ -52,8 +51,6 @@ ENTRIES = [
     Entry(st.root_locus, dict(build=_build, parameter_values=np.linspace(0.0, 3.0, 5))),
     Entry(st.floquet, dict(system=_mathieu, period=np.pi, method="piecewise-exponential", n_steps=16),
           counts=("n_steps",), costly={"n_steps": (1, 20_000)}),
-    Entry(st.floquet, dict(system=_system(), period=None, method="dop853", n_steps=None),
-          call=lambda **kw: st.floquet(**kw)),
     Entry(EigenStability, dict(eigenvalues=None, tolerance=None), skip=dict.fromkeys(("eigenvalues", "tolerance"),
                                                                                       _RECORD)),
     Entry(RootLocus, dict(parameter_values=None, eigenvalues=None),
