@@ -211,6 +211,25 @@ class FlappingBlade:
 
         return PeriodicSystem(1.0, part(0), part(1), part(2), period=2 * np.pi)
 
+    def floquet(self, *, method="dop853", n_steps=None):
+        """Floquet stability of the blade's free flapping: :func:`rotorlib.stability.floquet` of its homogeneous system.
+
+        Parameters
+        ----------
+        method : str, optional
+            As for :func:`rotorlib.stability.floquet` (the accurate ``"dop853"`` by default, or the book's
+            ``"piecewise-exponential"``).
+        n_steps : int, optional
+            Pieces of the period for ``"piecewise-exponential"``.
+
+        Returns
+        -------
+        FloquetResult
+        """
+        from .stability import floquet
+
+        return floquet(self.system().homogeneous(), method=method, n_steps=n_steps)
+
     def classical_coefficients(self):
         r"""Closed-form β0, β1c, β1s of the first-harmonic theory (ν = 1 only).
 

@@ -149,3 +149,11 @@ def test_system_is_the_flap_equation():
     assert sys.n_dof == 1 and sys.period == pytest.approx(2 * np.pi)
     assert at.mass[:, 0, 0] == pytest.approx(np.ones(9)) and at.damping[:, 0, 0] == pytest.approx(c)
     assert at.stiffness[:, 0, 0] == pytest.approx(k) and at.forcing[:, 0] == pytest.approx(f)
+
+
+def test_floquet_in_hover_gives_the_hover_roots():
+    # constant coefficients: the multipliers are exp(2 pi s) for the roots s of beta'' + (gamma/8) beta' + nu^2 beta
+    result = flap.FlappingBlade(lock_number=8.0, flap_frequency=1.1).floquet()
+    expected = np.exp(2 * np.pi * flap.hover_flap_roots(8.0, flap_frequency=1.1))
+    assert np.sort_complex(result.multipliers) == pytest.approx(np.sort_complex(expected), abs=1e-12)
+    assert result.is_stable

@@ -33,3 +33,6 @@ ENTRIES = [
           skip={"blade": _RECORD, "operating_point": _RECORD, "response": _RECORD}),
 ]
 ENTRIES.append(Entry(flap.FlappingBlade.system, {}, call=lambda **kw: _blade().system(**kw)))
+# many pieces are valid but slow (the blade's coefficients are Python callables): hypothesis skips those draws
+ENTRIES.append(Entry(flap.FlappingBlade.floquet, dict(method="piecewise-exponential", n_steps=32), counts=("n_steps",),
+                     costly={"n_steps": (1, 1000)}, call=lambda **kw: _blade().floquet(**kw)))
