@@ -206,10 +206,11 @@ class FlappingBlade:
         """
         from .periodic import PeriodicSystem
 
-        def part(k):
-            return lambda psi: float(self.coefficients(psi)[k])
+        def coefficients(psi):
+            damping, stiffness, forcing = self.coefficients(psi)
+            return 1.0, float(damping), float(stiffness), float(forcing)
 
-        return PeriodicSystem(1.0, part(0), part(1), part(2), period=2 * np.pi)
+        return PeriodicSystem.from_function(coefficients, period=2 * np.pi)
 
     def floquet(self, *, method="dop853", n_steps=None):
         """Floquet stability of the blade's free flapping: :func:`rotorlib.stability.floquet` of its homogeneous system.

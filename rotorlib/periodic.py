@@ -152,6 +152,46 @@ class PeriodicSystem:
     def _matrix(self, name, psi):
         return self._value(name, psi).reshape(self._n, self._n)
 
+    @classmethod
+    def from_function(cls, coefficients, *, period=2 * np.pi):
+        """A system whose M, C, K, F all come from one function ``coefficients(psi) -> (M, C, K, F)``.
+
+        Each coefficient becomes a callable of ψ that shares one ``coefficients(psi)`` call per azimuth
+        (the system evaluates M, C, K and F separately, and a blade's coefficients are computed together).
+
+        Parameters
+        ----------
+        coefficients : callable
+            ``coefficients(psi)`` for a scalar ψ, returning the four coefficients (numbers, or (n, n) arrays
+            and a length-n vector).
+        period : float, optional
+            T > 0.
+
+        Returns
+        -------
+        PeriodicSystem
+        """
+        if not callable(coefficients):
+            raise TypeError(f"coefficients must be callable as coefficients(psi) -> (M, C, K, F), "
+                            f"got {_v._describe(coefficients)}")
+        memo = {}
+
+        def part(k):
+            def value(psi):
+                key = float(psi)
+                if key not in memo:
+                    if len(memo) >= 16384:   # bounded: a long march does not keep every azimuth
+                        memo.clear()
+                    out = coefficients(key)
+                    if not isinstance(out, (tuple, list)) or len(out) != 4:
+                        raise ValueError(f"coefficients(psi) must return four values (M, C, K, F), got "
+                                         f"{_v._describe(out)} at psi = {key}")
+                    memo[key] = out
+                return memo[key][k]
+            return value
+
+        return cls(part(0), part(1), part(2), part(3), period=period)
+
     # ---- public interface ---------------------------------------------------------------------------------
     @property
     def n_dof(self):

@@ -99,3 +99,20 @@ def test_a_mass_that_vanishes_away_from_zero_is_refused():
     sys = PeriodicSystem(lambda p: np.cos(p / 2) ** 2, 0.1, 1.0)
     with pytest.raises(ValueError, match="mass must be nonsingular at every psi"):
         sys.state_matrix(np.pi)
+
+
+def test_from_function_calls_the_shared_function_once_per_azimuth():
+    calls = []
+
+    def coefficients(psi):
+        calls.append(psi)
+        return MASS, damping(psi), stiffness(psi), forcing(psi)
+
+    sys = PeriodicSystem.from_function(coefficients)
+    psi = np.linspace(0.5, 6.0, 5)                      # azimuths not yet seen (construction probes psi = 0)
+    calls.clear()
+    at = sys.at(psi)
+    assert len(calls) == len(psi)                       # not once per coefficient
+    assert at.damping[2] == pytest.approx(damping(psi[2])) and at.forcing[4] == pytest.approx(forcing(psi[4]))
+    with pytest.raises(ValueError, match=r"coefficients\(psi\) must return four values"):
+        PeriodicSystem.from_function(lambda psi: (1.0, 2.0))

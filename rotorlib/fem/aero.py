@@ -217,20 +217,7 @@ class ReducedRotorModel:
         """
         from ..periodic import PeriodicSystem
 
-        # B, C and D come from one coefficients() call per azimuth: PeriodicSystem asks for each separately
-        memo = {}
-
-        def part(k):
-            def value(psi):
-                key = float(psi)
-                if key not in memo:
-                    if len(memo) >= 16384:
-                        memo.clear()
-                    memo[key] = self.coefficients(key)
-                return memo[key][k]
-            return value
-
-        return PeriodicSystem(self.mass, part(1), part(2), part(3), period=2 * np.pi)
+        return PeriodicSystem.from_function(lambda psi: self.coefficients(psi), period=2 * np.pi)
 
 
 def reduce(beam, forcing, *, speed, n_modes, scale):

@@ -24,3 +24,6 @@ ENTRIES = [
     Entry(Coefficients, dict(mass=_M, damping=_C, stiffness=_K, forcing=np.zeros(2)),
           skip={k: "a record: stores computed values" for k in ("mass", "damping", "stiffness", "forcing")}),
 ]
+ENTRIES.append(Entry(PeriodicSystem.from_function,
+                     dict(coefficients=lambda psi: (_M, _C * (1 + 0.1 * np.cos(psi)), _K, np.array([np.sin(psi), 0.0])),
+                          period=2 * np.pi)))
