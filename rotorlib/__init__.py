@@ -35,6 +35,9 @@ examples
 rotor
     The elastic rotor of Chapter 5 (forward-flight response, hover stability) and beyond the book (forward-flight
     stability, root and hub loads, moment trim).
+claims
+    Checked claims: a result against an independent reference, printed for
+    the reader, recorded for the validation report, fatal when false.
 results
     Small frozen dataclasses returned by the solvers.
 plotting
@@ -50,8 +53,8 @@ from importlib import import_module
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("aero", "beams", "examples", "fem", "flap", "integrate", "periodic", "plotting", "results", "rotor",
-               "stability", "timefe", "vibration", "widgets")
+_SUBMODULES = ("aero", "beams", "claims", "examples", "fem", "flap", "integrate", "periodic", "plotting", "results",
+               "rotor", "stability", "timefe", "vibration", "widgets")
 __all__ = [*_SUBMODULES, "__version__"]
 
 

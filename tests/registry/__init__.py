@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-AREAS = ("vibration", "beams", "aero", "flap", "fem", "results", "plotting", "widgets", "periodic", "timefe",
+AREAS = ("vibration", "beams", "claims", "aero", "flap", "fem", "results", "plotting", "widgets", "periodic", "timefe",
          "integrate", "stability", "rotor", "examples")
 
 
