@@ -37,7 +37,13 @@ latex:
 sphinx:
   local_extensions:
     companion: book/_ext
+  extra_extensions:   # the API reference (book/api), rendered from the numpydoc docstrings
+    - sphinx.ext.autodoc
+    - numpydoc
   config:
+    numpydoc_show_class_members: false   # members are listed by autodoc itself
+    numpydoc_class_members_toctree: false
+    autodoc_member_order: bysource
     # Offline pages: MathJax and the widget manager are served from the book
     # itself (fetched by `python book/vendor.py`), not from CDNs.
     html_static_path: [book/_vendor/static, book/_css]

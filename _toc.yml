@@ -45,8 +45,28 @@ parts:
       - file: chapters/ch06_beyond/26_forward_flight_stability
       - file: chapters/ch06_beyond/27_trim
       - file: chapters/ch06_beyond/28_vibratory_loads
+  - caption: API reference
+    chapters:
+      - file: book/api/index
+        sections:
+          - file: book/api/vibration
+          - file: book/api/beams
+          - file: book/api/aero
+          - file: book/api/flap
+          - file: book/api/fem
+          - file: book/api/periodic
+          - file: book/api/integrate
+          - file: book/api/timefe
+          - file: book/api/stability
+          - file: book/api/examples
+          - file: book/api/rotor
+          - file: book/api/results
+          - file: book/api/claims
+          - file: book/api/plotting
+          - file: book/api/widgets
   - caption: Back matter
     chapters:
       - file: chapters/validation/validation_report
+      - file: book/execution
       - file: book/errata
       - file: book/bibliography

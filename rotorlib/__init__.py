@@ -18,6 +18,10 @@ flap
 beams
     Analytical Euler-Bernoulli beam roots, frequencies and mode shapes
     (Section 1.6).
+fem
+    Finite elements in space: the bar by Galerkin's method and by elements,
+    Hermite and hierarchical shape functions, the rotating beam, Campbell
+    diagrams, aerodynamic loads and the modal reduction (Chapter 2).
 periodic
     ``PeriodicSystem``: M q'' + C(ψ) q' + K(ψ) q = F(ψ), the one input type of
     the time-element and stability solvers (Chapters 3-5).

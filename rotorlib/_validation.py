@@ -180,7 +180,7 @@ def advance_ratio(value, name="advance_ratio", maximum=MAX_ADVANCE_RATIO, why=No
 
 
 def angle(value, name):
-    """A pitch or disk angle in rad with |value| < π/2; the message reminds that angles are in radians."""
+    """A pitch or disk angle in rad with ``|value|`` < π/2; the message reminds that angles are in radians."""
     value = finite_scalar(value, name)
     if not abs(value) < np.pi / 2:
         raise ValueError(f"{name} must satisfy |{name}| < π/2 rad (angles are in radians: np.radians(degrees)), "

@@ -20,8 +20,8 @@ The characteristic equations are solved in the bounded forms
 :math:`\cos\beta L \pm \operatorname{sech}\beta L = 0` and
 :math:`\sin\beta L - \cos\beta L\tanh\beta L = 0`.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Section 1.6, Eqs. (1.32)-(1.44).
 Meirovitch, *Fundamentals of Vibrations* (2002), Section 8.9.
 Blevins, *Formulas for Natural Frequency and Mode Shape* (1979), Table 8-1.
@@ -89,16 +89,16 @@ def _root(boundary, n):
 def characteristic_roots(boundary, n_modes):
     r"""Roots :math:`\beta L` of the first ``n_modes`` elastic modes, ascending.
 
-    =================  ==========================  ========================
-    boundary           characteristic equation     first roots
-    =================  ==========================  ========================
-    pinned-pinned      :math:`\sin\beta L = 0`      π, 2π, 3π
-    clamped-free       :math:`\cos\beta L\cosh\beta L = -1`   1.875104, 4.694091
-    pinned-free        :math:`\tan\beta L = \tanh\beta L`     3.926602, 7.068583
-    free-free          :math:`\cos\beta L\cosh\beta L = 1`    4.730041, 7.853205
-    clamped-clamped    :math:`\cos\beta L\cosh\beta L = 1`    4.730041, 7.853205
-    clamped-pinned     :math:`\tan\beta L = \tanh\beta L`     3.926602, 7.068583
-    =================  ==========================  ========================
+    =================  ======================================  ====================
+    boundary           characteristic equation                 first roots
+    =================  ======================================  ====================
+    pinned-pinned      :math:`\sin\beta L = 0`                 π, 2π, 3π
+    clamped-free       :math:`\cos\beta L\cosh\beta L = -1`    1.875104, 4.694091
+    pinned-free        :math:`\tan\beta L = \tanh\beta L`      3.926602, 7.068583
+    free-free          :math:`\cos\beta L\cosh\beta L = 1`     4.730041, 7.853205
+    clamped-clamped    :math:`\cos\beta L\cosh\beta L = 1`     4.730041, 7.853205
+    clamped-pinned     :math:`\tan\beta L = \tanh\beta L`      3.926602, 7.068583
+    =================  ======================================  ====================
 
     Rigid-body modes (:math:`\beta L = 0`: one for pinned-free, two for
     free-free) are excluded. Roots are found by Brent's method on a bounded

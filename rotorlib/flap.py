@@ -30,8 +30,8 @@ carrying the gradients):
 
 Small angles, no reverse-flow correction, no hinge offset or root cut-out.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Section 1.14, Eqs. (1.93)-(1.107).
 Johnson, *Helicopter Theory* (1980), Sections 5.2-5.4; Leishman (2002), Section 4.7.
 """

@@ -21,8 +21,8 @@ through the transient, which decays like e^{-ζωₙψ}: with light damping that
 many revolutions, the reason chapter 3 prefers time elements for periodic
 response.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Section 3.9, Eqs. (3.60)-(3.63), Fig. 3.5.
 Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I* (1993), Section II.1.
 """

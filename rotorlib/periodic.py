@@ -15,8 +15,8 @@ length-n vector for F), or a callable of a scalar ψ returning one of those.
 Shapes are checked once, at construction, by evaluating each callable at one
 azimuth; every later evaluation is checked for shape and finiteness too.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Eqs. (2.60)-(2.61), (3.2)-(3.3), (4.29)-(4.33).
 """
 
@@ -375,7 +375,7 @@ class HarmonicResponse:
     period : float
         T.
     residual : float
-        Largest |M q'' + C q' + K q − F| of the truncated series on a grid finer than the solve's.
+        Largest ``|M q'' + C q' + K q − F|`` of the truncated series on a grid finer than the solve's.
     """
 
     mean: np.ndarray

@@ -189,11 +189,11 @@ class InflowSolution:
     iterations : int
         Newton steps taken.
     converged : bool
-        Whether |f(λ)| fell below the tolerance.
+        Whether ``|f(λ)|`` fell below the tolerance.
     residual : float
-        |f(λ)| at the returned value.
+        ``|f(λ)|`` at the returned value.
     history : ndarray, shape (iterations + 1,)
-        |f(λ_n)| from the starting value on: its quadratic fall is Newton's signature.
+        ``|f(λ_n)|`` from the starting value on: its quadratic fall is Newton's signature.
     """
 
     inflow: float
@@ -274,7 +274,7 @@ class PeriodicResponse:
     cos, sin : ndarray, shape (N,)
         β_nc and β_ns for n = 1..N (rad).
     residual : float
-        Largest |equation residual| of the truncated series on a fine azimuth grid.
+        Largest ``|equation residual|`` of the truncated series on a fine azimuth grid.
     """
 
     mean: float
@@ -569,7 +569,7 @@ class EigenStability:
 
     @property
     def damping_ratios(self):
-        r"""ζ = −Re λ / |λ|; ζ = 0 for λ = 0 (neither growing nor decaying)."""
+        r"""ζ = −Re λ / ``|λ|``; ζ = 0 for λ = 0 (neither growing nor decaying)."""
         size = np.abs(self.eigenvalues)
         return np.divide(-self.eigenvalues.real, size, out=np.zeros(size.shape), where=size > 0)
 
@@ -663,7 +663,7 @@ class FloquetResult:
 
     @property
     def is_stable(self):
-        """Every |multiplier| < 1 − tolerance."""
+        """Every ``|multiplier|`` < 1 − tolerance."""
         return bool(np.all(np.abs(self.multipliers) < 1.0 - self.tolerance))
 
     def plot(self, ax=None):
@@ -692,7 +692,7 @@ class StabilityOnset:
     grid : ndarray
         The parameter values sampled (up to the first unstable one).
     largest_modulus : ndarray
-        max |multiplier| at each of them.
+        max ``|multiplier|`` at each of them.
     """
 
     parameter: object

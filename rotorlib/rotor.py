@@ -172,7 +172,7 @@ class ForwardFlightResponse:
     history : ndarray, shape (iterations,)
         :math:`|C_T^{blade} - C_T^{inflow}|/C_T^{blade}` after each of them.
     time_error : float
-        The time elements' error indicator: the largest |v − dq/dψ| of the tip over the revolution (v and q are
+        The time elements' error indicator: the largest ``|v − dq/dψ|`` of the tip over the revolution (v and q are
         separate unknowns, equal for the exact solution); measured 2-170 times the true error of w(R)/R.
     model : ReducedRotorModel
         The modal blade equation with the converged inflow's loads.
@@ -577,7 +577,7 @@ class ForwardFlightStability:
 
     @property
     def largest_modulus(self):
-        """ndarray, shape (m,): max |multiplier| at each μ."""
+        """ndarray, shape (m,): max ``|multiplier|`` at each μ."""
         return np.max(np.abs(self.multipliers), axis=1)
 
     def plot(self, ax=None):
@@ -731,7 +731,7 @@ class RotorLoads:
     values : ndarray, shape (m, q)
         Each quantity at each azimuth.
     harmonics : ndarray of complex, shape (m // 2 + 1, q)
-        Row k: the k/rev coefficients c_k, quantity(ψ) = Re Σ_k c_k e^{ikψ} (c_0 the mean; |c_k| the amplitude).
+        Row k: the k/rev coefficients c_k, quantity(ψ) = Re Σ_k c_k e^{ikψ} (c_0 the mean; ``|c_k|`` the amplitude).
     n_blades : int
         Blades summed (1 for one blade's root loads).
     """
@@ -754,7 +754,7 @@ class RotorLoads:
         return self.values[:, self.names.index(name)]
 
     def amplitude(self, name, harmonic):
-        """|c_k|, the amplitude of one quantity's k/rev harmonic (its mean for k = 0).
+        """``|c_k|``, the amplitude of one quantity's k/rev harmonic (its mean for k = 0).
 
         Parameters
         ----------
@@ -938,7 +938,7 @@ class TrimResult:
     iterations : int
         Newton steps taken.
     history : ndarray, shape (iterations + 1, 4)
-        θ0, θ1c, θ1s (rad) and the largest |residual| before each step and at the end.
+        θ0, θ1c, θ1s (rad) and the largest ``|residual|`` before each step and at the end.
     """
 
     case: object
@@ -1010,7 +1010,7 @@ def trim(rotor, *, advance_ratio, thrust_coefficient, shaft_tilt, inflow="unifor
     n_modes : int, optional
         Flap modes of the response, 1 to 20.
     tol : float, optional
-        Stop when the largest |residual| (dimensionless, above) is below it, in [1e-11, 1e-4].
+        Stop when the largest ``|residual|`` (dimensionless, above) is below it, in [1e-11, 1e-4].
     max_iter : int, optional
         Most Newton steps, 1 to 100.
 

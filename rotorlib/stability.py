@@ -94,7 +94,7 @@ def state_matrix(mass, damping, stiffness):
 
 
 def _sorted(eigenvalues):
-    """Decreasing real part, then decreasing imaginary part (real parts equal to 1e-9 of the largest |λ| tie)."""
+    """Decreasing real part, then decreasing imaginary part (real parts equal to 1e-9 of the largest ``|λ|`` tie)."""
     scale = max(1.0, float(np.max(np.abs(eigenvalues)))) if eigenvalues.size else 1.0
     real = np.round(eigenvalues.real / scale, 9)
     return eigenvalues[np.lexsort((-eigenvalues.imag, -real))]

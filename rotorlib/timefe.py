@@ -37,8 +37,8 @@ order (the condition number grows ~10x per node): above about 20 nodes use
 ``"lobatto"``, or more elements. Both placements span the same polynomials, so
 where both are well conditioned they give the same solution to round-off.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Chapter 3, Eqs. (3.1)-(3.47).
 Borri, M. (1986), Helicopter rotor dynamics by finite element time approximation,
 *Computers & Mathematics with Applications* 12A(1), 149-160.
@@ -288,7 +288,7 @@ RESOLUTION = 1.0
 
 
 def _check_resolution(system, psi, h, p):
-    """Warn when h |s| exceeds RESOLUTION * (p - 1) for an eigenvalue s of the state matrix at some point."""
+    """Warn when h ``|s|`` exceeds RESOLUTION * (p - 1) for an eigenvalue s of the state matrix at some point."""
     sample = psi[:: max(1, psi.size // 64)]                   # a subsample of the quadrature points is enough
     fastest = float(np.max(np.abs(np.linalg.eigvals(system.state_matrix(sample)))))
     if np.max(h) * fastest > RESOLUTION * (p - 1):

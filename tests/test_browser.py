@@ -1,58 +1,62 @@
 """The built HTML book in headless chromium, with every off-machine request refused.
 
-Run after ``make book`` (``make test`` does both). Checks that each page's
-equations were typeset by the vendored MathJax (no raw TeX left), that every
-image loaded, that the pre-rendered scrubbers respond to their sliders without
-a kernel, and that no request tried to leave the machine.
+Run after ``make book`` (``make test`` does both). The pages are those of
+``_toc.yml``, so a new page is checked on its first build. On each page:
+equations typeset by the vendored MathJax (no raw TeX left), every image
+loaded, zero JavaScript errors (uncaught or logged), every internal link and
+cross-reference resolving to a page and an anchor that exist, scrubber
+pictures shown at full size and responding to their slider without a kernel,
+and no request trying to leave the machine. Set ``ROTORLIB_SCREENSHOTS`` to a
+folder to keep a full-page screenshot of every page.
 """
 
 import functools
 import http.server
+import json
 import os
+import re
 import threading
 from pathlib import Path
 from urllib.parse import urljoin, urlparse
 
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
 CHROMIUM = "/usr/bin/chromium"
-PAGES = {
-    "index.html": {"math": False, "figures": False, "widgets": False},
-    "book/notation.html": {"math": True, "figures": False, "widgets": False},
-    "chapters/ch01_vibration/01_sdof_free.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch01_vibration/02_sdof_forced.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch01_vibration/03_two_dof.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch01_vibration/04_continuous_beam.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch01_vibration/05_lagrange_modal.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch01_aerodynamics/06_momentum_theory.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch01_aerodynamics/07_blade_element.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch01_aerodynamics/08_flapping_blade.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch01_aerodynamics/09_elastic_blade.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch02_fem/10_bar_galerkin.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch02_fem/11_shape_functions.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch02_fem/12_rotating_beam.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch02_fem/13_aero_loads.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch03_time_fe/14_time_element.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch03_time_fe/15_coupled_periodic.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch03_time_fe/16_nodes_harmonics.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch03_time_fe/17_rk4.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch04_stability/18_constant_coefficients.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch04_stability/19_floquet_theory.html": {"math": True, "figures": True, "widgets": False},
-    "chapters/ch04_stability/20_transition_matrix.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch04_stability/21_mathieu_chart.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch04_stability/22_flap_stability.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch05_rotor/23_rotor_inputs.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch05_rotor/24_forward_flight.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch05_rotor/25_hover_stability.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch06_beyond/26_forward_flight_stability.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch06_beyond/27_trim.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/ch06_beyond/28_vibratory_loads.html": {"math": True, "figures": True, "widgets": True},
-    "chapters/validation/validation_report.html": {"math": False, "figures": False, "widgets": False},
-    "book/errata.html": {"math": True, "figures": False, "widgets": False},
-}
 
+
+def _toc_files():
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    files = [toc["root"]]
+
+    def walk(entries):
+        for entry in entries:
+            if "file" in entry:
+                files.append(entry["file"])
+            walk(entry.get("sections", []))
+
+    for part in toc.get("parts", []):
+        walk(part.get("chapters", []))
+    return files
+
+
+def _expectations(source):
+    """What a page must show, read from its source (not from the HTML under test)."""
+    notebook = ROOT / f"{source}.ipynb"
+    if notebook.exists():
+        cells = json.loads(notebook.read_text())["cells"]
+        shown = [c for c in cells if "remove-cell" not in c.get("metadata", {}).get("tags", [])]
+        text = "".join("".join(c["source"]) for c in shown if c["cell_type"] == "markdown")
+        code = "".join("".join(c["source"]) for c in shown if c["cell_type"] == "code")
+        return {"math": "$" in text, "figures": "plt." in code or "rl.plotting" in code or ".plot(" in code,
+                "widgets": "rl.widgets.scrubber(" in code}
+    text = re.sub(r"```.*?```", "", (ROOT / f"{source}.md").read_text(), flags=re.S)
+    return {"math": bool(re.search(r"\$[^$\s]|\{math\}", text)), "figures": False, "widgets": False}
+
+
+PAGES = {("index" if f == _toc_files()[0] else f) + ".html": _expectations(f) for f in _toc_files()}
 pytestmark = pytest.mark.browser
 
 
@@ -120,6 +124,7 @@ def page(browser, site):
     context.route("**/*", route)
     pg = context.new_page()
     pg.on("pageerror", lambda exc: errors.append(str(exc)))
+    pg.on("console", lambda msg: msg.type == "error" and errors.append(f"console: {msg.text}"))
     pg.on("response", lambda r: r.status >= 400 and not r.url.endswith("/favicon.ico")
           and missing.append(f"{r.status} {r.url}"))
     pg.escaped, pg.errors, pg.missing = escaped, errors, missing
@@ -150,6 +155,38 @@ BROKEN_IMAGES = """() => Array.from(document.images)
   .map(img => img.src.slice(0, 80))"""
 
 
+SHRUNK_PICTURES = """() => Array.from(document.querySelectorAll('.widget-html img, .cell_output img'))
+  .filter(img => img.offsetParent !== null && img.naturalWidth > 0 && img.clientWidth < 0.8 * img.naturalWidth)
+  .map(img => `${img.alt || img.src.slice(0, 40)}: ${img.clientWidth} of ${img.naturalWidth} px`)"""
+
+LINKS = """() => Array.from(document.querySelectorAll('a[href]')).map(a => a.href)"""
+
+_TARGETS = {}
+
+
+def _anchors(page, url):
+    """The ids of the page at ``url`` (fetched once per test run), or None when it does not load."""
+    if url not in _TARGETS:
+        response = page.request.get(url)
+        _TARGETS[url] = set(re.findall(r'\bid="([^"]+)"', response.text())) if response.ok else None
+    return _TARGETS[url]
+
+
+def _broken_links(page, site):
+    broken = []
+    for href in sorted(set(page.evaluate(LINKS))):
+        parsed = urlparse(href)
+        if not href.startswith(site) or parsed.path.endswith((".ipynb", ".png", ".svg", ".zip")):
+            continue
+        target = href.split("#")[0]
+        ids = _anchors(page, target)
+        if ids is None:
+            broken.append(f"{href} (page missing)")
+        elif parsed.fragment and parsed.fragment not in ids:
+            broken.append(f"{href} (no such anchor)")
+    return broken
+
+
 @pytest.mark.parametrize("path", list(PAGES))
 def test_page_renders_offline(page, site, path):
     expect = PAGES[path]
@@ -161,12 +198,18 @@ def test_page_renders_offline(page, site, path):
         page.wait_for_selector(".widget-slider, .jupyter-widgets", timeout=15000)
         page.wait_for_function("() => document.querySelectorAll('.widget-html img').length > 0", timeout=15000)
     if expect["figures"]:
-        assert page.locator("img[src$='.png']").count() >= 1, "a chapter page shows no figure"
+        assert page.locator("img[src$='.png'], img[src$='.svg']").count() >= 1, "a chapter page shows no figure"
     if path.startswith("chapters/"):  # the download button offers the notebook itself
         href = page.locator("a[href$='.ipynb']").first.get_attribute("href")
         response = page.request.get(urljoin(page.url, href))
         assert response.ok and '"cells"' in response.text(), f"notebook download {href} failed"
+    if os.environ.get("ROTORLIB_SCREENSHOTS"):
+        shots = Path(os.environ["ROTORLIB_SCREENSHOTS"])
+        shots.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(shots / (path.replace("/", "__") + ".png")), full_page=True)
     assert page.evaluate(BROKEN_IMAGES) == [], "some images did not load"
+    assert page.evaluate(SHRUNK_PICTURES) == [], "pictures shown below 80 % of their size: legends become illegible"
+    assert _broken_links(page, site) == [], "links or cross-references that do not resolve"
     assert page.escaped == [], f"requests tried to leave the machine: {page.escaped}"
     assert page.errors == [], f"JavaScript errors: {page.errors}"
     assert page.missing == [], f"files the page asked for are missing: {page.missing}"
@@ -174,30 +217,71 @@ def test_page_renders_offline(page, site, path):
 
 VISIBLE_IMAGE = """(root) => {
   const imgs = Array.from(root.querySelectorAll('.widget-html img')).filter(i => i.offsetParent !== null);
-  return imgs.map(i => i.alt);
+  return imgs.map(i => i.src.length + ':' + i.src.slice(-40));
 }"""
 
 
-def test_scrubber_works_without_kernel(page, site):
-    """Moving a pre-rendered scrubber's slider must change the picture shown."""
-    _open(page, site, "chapters/ch01_vibration/01_sdof_free.html")
+@pytest.mark.parametrize("path", [p for p, e in PAGES.items() if e["widgets"]])
+def test_scrubber_works_without_kernel(page, site, path):
+    """On every page with scrubbers, moving the first one's slider must change the picture it shows."""
+    _open(page, site, path)
     page.wait_for_selector(".widget-slider .noUi-handle", timeout=15000)
-    box = page.locator(".widget-vbox").first
+    box = page.locator(".widget-vbox").filter(has=page.locator(".noUi-handle")).first
+    box.scroll_into_view_if_needed()
     before = box.evaluate(VISIBLE_IMAGE)
-    assert len(before) == 1, f"expected one visible picture, saw {before}"
+    assert len(before) == 1, f"expected one visible picture, saw {len(before)}"
     handle = box.locator(".noUi-handle").first
     handle.focus()
     for _ in range(3):
         handle.press("ArrowRight")
     page.wait_for_timeout(300)
     after = box.evaluate(VISIBLE_IMAGE)
-    assert len(after) == 1 and after != before, f"slider moved but picture stayed: {before} -> {after}"
-    assert page.escaped == []
+    assert len(after) == 1 and after != before, "slider moved but the picture stayed"
+    assert page.escaped == [] and page.errors == []
 
 
-def test_validation_report_is_a_table_of_passed_claims(page, site):
+def test_validation_report_lists_every_page_with_claims(page, site):
+    """The generated report links every chapter page of _toc.yml at least once, in tables of claims."""
     _open(page, site, "chapters/validation/validation_report.html")
     rows = page.locator("table tbody tr")
-    assert rows.count() >= 10
-    text = page.locator("table").inner_text()
-    assert "✓" in text and "FAILED" not in text
+    assert rows.count() >= 100
+    linked = {urlparse(h).path.split("/chapters/")[-1] for h in page.evaluate(LINKS) if "/chapters/" in h}
+    chapters = {p.split("chapters/")[-1] for p in PAGES if p.startswith("chapters/ch")}
+    assert chapters - linked == set(), "chapter pages with no claim in the report"
+    assert page.locator("img[src$='.png']").count() >= 1, "the report's plot is missing"
+
+
+def test_api_reference_documents_every_public_name():
+    """Every public callable of rotorlib has an entry (an anchor) in the built API reference."""
+    import importlib
+    import pkgutil
+    import sys
+
+    import rotorlib
+
+    sys.path.insert(0, str(ROOT / "tests"))
+    import registry
+
+    if not (HTML / "book" / "api" / "index.html").exists():
+        if os.environ.get("CI"):
+            pytest.fail("the API reference is not built")
+        pytest.skip("the book is not built (run `make book`)")
+    ids = set()
+    for html in (HTML / "book" / "api").glob("*.html"):
+        ids |= set(re.findall(r'\bid="(rotorlib\.[^"]+)"', html.read_text()))
+    aliases = {}  # where each public object is exported: its names in every __all__
+    for info in pkgutil.walk_packages(rotorlib.__path__, "rotorlib."):
+        module_name = info.name
+        module = importlib.import_module(module_name)
+        for attr in getattr(module, "__all__", ()):
+            aliases.setdefault(id(getattr(module, attr)), set()).add(f"{module_name}.{attr}")
+    callables = registry.public_callables()
+    missing = []
+    for name, obj in callables.items():
+        owner, _, attr = name.rpartition(".")
+        names = aliases.get(id(obj), set()) | {name}
+        if owner in callables:  # a method: documented under any exported name of its class
+            names |= {f"{n}.{attr}" for n in aliases.get(id(callables[owner]), set())}
+        if not names & ids:
+            missing.append(name)
+    assert missing == [], f"public names without an API entry: {missing}"

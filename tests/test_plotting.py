@@ -82,3 +82,28 @@ def test_named_refusals():
         rl.plotting.disk_map(lambda r, psi: r, ax=fig.add_subplot())
     with pytest.raises(ValueError, match=r"n_modes must be an integer in \[1, 50\]"):
         rl.plotting.beam_modes("clamped-free", 10**6, ax=fig.add_subplot())
+
+
+def _frame_entries():
+    import registry
+
+    return [e for e in registry.entries() if e.name.split(".")[-1].endswith("_frame")]
+
+
+@pytest.mark.parametrize("entry", _frame_entries(), ids=lambda e: e.name.split(".")[-1])
+def test_scrubber_frames_are_legible(entry):
+    """Every word of a scrubber frame is at least 9 pt: at the scrubber's 80 dpi that is 10 px or more.
+
+    (Legends at "x-small" came out about 7 px tall in the HTML book.) The companion's style is applied
+    as the notebooks apply it; the browser test checks that pictures are not shown shrunk.
+    """
+    import matplotlib as mpl
+    from matplotlib.text import Text
+
+    with mpl.rc_context(rl.plotting.STYLE):
+        fig = Figure(figsize=(9.0, 3.6))
+        kwargs = dict(entry.kwargs, fig=fig)
+        (entry.call or entry.target)(**kwargs)
+        small = sorted({(t.get_text()[:30], t.get_fontsize()) for t in fig.findobj(Text)
+                        if t.get_visible() and t.get_text().strip() and t.get_fontsize() < 9.0})
+    assert small == [], f"text below 9 pt: {small}"

@@ -108,3 +108,18 @@ def test_integer_triples_give_integer_sliders():
     box = rl.widgets.live(draw, n=(1, 5, 1), x=(0.0, 1.0, 0.5))
     kinds = {w.description: type(w) for w in box.children if hasattr(w, "description")}
     assert kinds["n"] is ipywidgets.IntSlider and kinds["x"] is ipywidgets.FloatSlider
+
+
+def test_every_explorer_parameter_has_a_symbol_label():
+    """Sliders show symbols with units (ζ, μ, θ₀ [°]), never argument names: every explorer parameter is labelled."""
+    import inspect
+
+    unlabelled = sorted(
+        f"{name}({p})" for name in rl.widgets.__all__ if name.endswith("_explorer")
+        for p in inspect.signature(getattr(rl.widgets, name)).parameters
+        if p != "fig" and p not in rl.widgets.LABELS
+    )
+    assert unlabelled == []
+    box = rl.widgets.scrubber(rl.widgets.free_vibration_explorer, damping_ratio=[0.0, 0.1])
+    assert box.children[0].description == "ζ"
+    assert 'alt="ζ = 0.1"' in box.children[1].children[1].value

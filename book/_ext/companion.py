@@ -16,7 +16,56 @@
    registers its inline configuration script once per environment read, and
    a page can end up declaring ``const THEBE_JS_URL`` twice: a JavaScript
    error on every page. Scripts identical in file and body are emitted once.
+
+4. Claims for the validation report: every check of a notebook
+   (``rotorlib.claims.check``) records itself when the kernel finds
+   ``ROTORLIB_CLAIMS_DIR`` and ``ROTORLIB_PAGE`` in its environment. The
+   build sets the folder once (``_build/claims``) and, just before each page
+   is read and executed, the page's name (kernels inherit the environment of
+   the build), and it reads the validation report last, so that the report
+   sees the claims of every page of this build.
+
+5. Execution time: a notebook that takes more than ``EXECUTION_LIMIT``
+   seconds to execute is a build warning (an error under ``-W``).
 """
+
+import os
+from pathlib import Path
+
+from sphinx.util import logging
+
+LOGGER = logging.getLogger(__name__)
+REPORT = "chapters/validation/validation_report"
+EXECUTION_LIMIT = 60.0  # seconds per notebook; the execution page states it
+CLAIMS_DIRECTORY = "ROTORLIB_CLAIMS_DIR"  # as rotorlib.claims reads them
+CLAIMS_PAGE = "ROTORLIB_PAGE"
+
+
+def _claims_folder(app, config):
+    folder = Path(app.outdir).parent / "claims"
+    folder.mkdir(parents=True, exist_ok=True)
+    os.environ[CLAIMS_DIRECTORY] = str(folder)
+
+
+def _report_last(app, env, docnames):
+    if REPORT in docnames:
+        docnames.remove(REPORT)
+        docnames.append(REPORT)
+
+
+def _page_claims(app, docname, source):
+    os.environ[CLAIMS_PAGE] = docname
+    (Path(os.environ[CLAIMS_DIRECTORY]) / (docname.replace("/", "__") + ".jsonl")).unlink(missing_ok=True)
+
+
+def _execution_limit(app, env):
+    from myst_nb.sphinx_ import NbMetadataCollector
+
+    for docname, data in sorted(NbMetadataCollector.get_doc_data(env).items()):
+        runtime = (data.get("exec_data") or {}).get("runtime")
+        if runtime is not None and runtime > EXECUTION_LIMIT:
+            LOGGER.warning(f"{docname} took {runtime:.1f} s to execute, over the {EXECUTION_LIMIT:.0f} s limit",
+                           location=docname)
 
 
 def _page_scripts(app, pagename, templatename, context, doctree):
@@ -79,4 +128,8 @@ if (window.require && window.require.config) {
 def setup(app):
     app.add_js_file(None, body=MATHJAX2_BRIDGE, priority=100)
     app.connect("html-page-context", _page_scripts, priority=900)  # after myst-nb's own
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    app.connect("config-inited", _claims_folder)
+    app.connect("env-before-read-docs", _report_last)
+    app.connect("source-read", _page_claims)
+    app.connect("env-updated", _execution_limit)
+    return {"parallel_read_safe": False, "parallel_write_safe": True}

@@ -20,8 +20,8 @@ Integrating :math:`N_b` blades over span and azimuth gives
 :math:`C_P = C_Q = \frac{\sigma}{2}\,\overline{\int dF_x\,r\,dr}`, the bar an
 average over ψ.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Section 1.13, Eqs. (1.84)-(1.92).
 Johnson, *Helicopter Theory* (1980), Sections 2.4 and 5.2.
 Leishman, *Principles of Helicopter Aerodynamics* (2002), Sections 3.2-3.3.
@@ -56,7 +56,7 @@ def section_velocities(r, psi, *, advance_ratio, inflow, flap=0.0, flap_rate=0.0
     inflow : float or callable
         λ, uniform, or a function ``inflow(r, psi)`` such as :func:`~rotorlib.aero.linear_inflow`'s result.
     flap, flap_rate : float or array_like, optional
-        Flap angle β (|β| < π/2 rad) and its rate β' = dβ/dψ (|β'| ≤ 10 per rad) of a rigid blade.
+        Flap angle β (``|β|`` < π/2 rad) and its rate β' = dβ/dψ (``|β'|`` ≤ 10 per rad) of a rigid blade.
 
     Examples
     --------
@@ -89,7 +89,7 @@ def section_loads(ut, up, pitch, *, lift_slope=2 * np.pi, drag_coefficient=0.0, 
     ut, up : array_like
         Section velocities :math:`U_T, U_P` over ΩR (:func:`section_velocities`), each within ±10.
     pitch : array_like
-        Section pitch θ in rad, |θ| < π/2.
+        Section pitch θ in rad, ``|θ|`` < π/2.
     lift_slope : float, optional
         a, per rad, in [0.1, 10].
     drag_coefficient : float, optional

@@ -24,8 +24,8 @@ and inflow :math:`\lambda + \lambda_i(k_xr\cos\psi + k_yr\sin\psi)` (λ the mean
 part; uniform when
 :math:`k_x = k_y = 0`).
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Section 1.15, Eqs. (1.108)-(1.120).
 """
 

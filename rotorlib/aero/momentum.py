@@ -10,8 +10,8 @@ has a component :math:`V\sin\alpha` down through the disk and
 :math:`\lambda = \mu\tan\alpha + \lambda_i`. A rotor pulling a helicopter
 forward has α > 0 in this convention.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Sections 1.10-1.12, Eqs. (1.62)-(1.83).
 Johnson, *Helicopter Theory* (1980), Sections 2.3, 4.1 and 4.2.
 Leishman, *Principles of Helicopter Aerodynamics* (2002), Sections 2.4-2.14 and 3.5.
@@ -133,7 +133,7 @@ def forward_flight_inflow(thrust_coefficient, *, advance_ratio, disk_angle=0.0, 
     advance_ratio : float
         μ in [0, 1].
     disk_angle : float, optional
-        α in rad, |α| < π/2 (positive: disk tilted forward, free stream down through it).
+        α in rad, ``|α|`` < π/2 (positive: disk tilted forward, free stream down through it).
     tol : float, optional
         Stop when :math:`|f(\lambda)| \le` ``tol``; in [1e-15, 1e-3].
     max_iter : int, optional
@@ -219,17 +219,17 @@ def linear_inflow(thrust_coefficient, *, advance_ratio, disk_angle=0.0, model="d
     Section 4.1, Eq. 4.34; Leishman 2002, Section 3.5). The gradients depend on the wake skew
     angle :math:`\chi = \tan^{-1}(\mu/\lambda)`, with λ the total mean inflow:
 
-    ==============  =================================================================  ============
-    model           :math:`k_x`                                                        :math:`k_y`
-    ==============  =================================================================  ============
-    ``drees``       :math:`\tfrac43\left[(1 - 1.8\mu^2)\sqrt{1 + (\lambda/\mu)^2} - \lambda/\mu\right]`   :math:`-2\mu`
-    ``drees-book``  :math:`\tfrac43(1 - 1.8\mu^2)\left[\sqrt{1 + (\lambda/\mu)^2} - \lambda/\mu\right]`   :math:`-2\mu`
-    ``coleman``     :math:`\tan(\chi/2)`                                               0
-    ``white-blake`` :math:`\sqrt2\sin\chi`                                             0
-    ``pitt-peters`` :math:`\tfrac{15\pi}{23}\tan(\chi/2)`                              0
-    ``howlett``     :math:`\sin^2\chi`                                                 0
-    ``uniform``     0                                                                  0
-    ==============  =================================================================  ============
+    ===============  ===================================================================================  ==============
+    model            :math:`k_x`                                                                          :math:`k_y`
+    ===============  ===================================================================================  ==============
+    ``drees``        :math:`\tfrac43\left[(1 - 1.8\mu^2)\sqrt{1 + (\lambda/\mu)^2} - \lambda/\mu\right]`  :math:`-2\mu`
+    ``drees-book``   :math:`\tfrac43(1 - 1.8\mu^2)\left[\sqrt{1 + (\lambda/\mu)^2} - \lambda/\mu\right]`  :math:`-2\mu`
+    ``coleman``      :math:`\tan(\chi/2)`                                                                 0
+    ``white-blake``  :math:`\sqrt2\sin\chi`                                                               0
+    ``pitt-peters``  :math:`\tfrac{15\pi}{23}\tan(\chi/2)`                                                0
+    ``howlett``      :math:`\sin^2\chi`                                                                   0
+    ``uniform``      0                                                                                    0
+    ===============  ===================================================================================  ==============
 
     The default ``drees`` is Drees' formula as given by Johnson (1980) and
     Leishman (2002), who write it as

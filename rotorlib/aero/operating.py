@@ -14,8 +14,8 @@ Brent's method finds it to round-off. If the controls give no positive thrust
 even with the free-stream inflow alone, there is no operating point and the
 call says so.
 
-References
-----------
+.. rubric:: References
+
 Johnson, *Helicopter Theory* (1980), Sections 4.1 and 5.2; Leishman (2002), Section 3.5.
 """
 

@@ -28,8 +28,8 @@ few modes (Eqs. (2.58)-(2.61)) it becomes
 :math:`C = \Phi^TK\Phi - s\,\Phi^TD_a\Phi`, :math:`D = s\,\Phi^TQ`: a small
 system with periodic coefficients, the input of Chapters 3 and 4.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Section 2.14, Eqs. (2.52)-(2.61).
 """
 

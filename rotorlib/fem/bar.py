@@ -9,8 +9,8 @@ is solved with a global basis (Galerkin's method) or with linear elements.
 The exact solution is :math:`u(x) = \frac1{EA}\int_0^L f(t)\min(x, t)\,dt`
 (the Green's function of the problem).
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Sections 2.2-2.5, Eqs. (2.1)-(2.14); Hutton (2005), Chapters 2 and 5.
 """
 

@@ -24,8 +24,8 @@ and at order 26 the normalization goes NaN. The Legendre form stays within
 2e-14 of orthonormal to order 60 and 6e-13 at order 200; :data:`MAX_ORDER`
 bounds the order (see there for the measurement).
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Sections 2.6-2.8, 2.11.
 Hodges, D. H., Rutkowski, M. J., "Free-vibration analysis of rotating beams by a
 variable-order finite-element method", AIAA J. 19 (1981) 1459-1466.

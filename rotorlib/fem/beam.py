@@ -35,8 +35,8 @@ The book solves the eigenproblem as the standard one for :math:`M^{-1}K`
 symmetry of both matrices, which the solver exploits (real eigenvalues,
 M-orthogonal vectors) and which :math:`M^{-1}K` loses.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Sections 2.9-2.13, Eqs. (2.28)-(2.50).
 Hodges & Rutkowski (1981); Wright, Smith, Thresher & Wang (1982).
 """

@@ -30,8 +30,8 @@ extended precision, with the working precision raised by the digits the
 alternating series cancels. The extended precision is Python's
 :mod:`decimal` (exact decimal arithmetic at a chosen number of digits).
 
-References
-----------
+.. rubric:: References
+
 Wright, A. D., Smith, C. E., Thresher, R. W., Wang, J. L. C., "Vibration modes of
 centrifugally stiffened beams", J. Appl. Mech. 49 (1982) 197-202.
 """

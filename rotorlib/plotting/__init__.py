@@ -7,7 +7,7 @@ notebook explorer from numbers computed by :mod:`rotorlib.widgets`.
 matplotlib is imported only when a plot is asked for.
 """
 
-from ._base import STYLE, style
+from ._base import PALETTE, STYLE, style
 from .aero import disk_map
 from .fem import beam_mode_shapes, campbell_diagram
 from .frames import (
@@ -31,6 +31,7 @@ from .timefe import time_fe_response
 from .vibration import beam_modes, frequency_response, mode_components, time_response
 
 __all__ = [
+    "PALETTE",
     "STYLE",
     "beam_mode_frame",
     "beam_mode_shapes",

@@ -1,14 +1,20 @@
 """Shared style and helpers of the plotting functions."""
 
 import numpy as np
+from cycler import cycler
 
 from .. import _validation as _v
 from .._validation import _describe
 
-__all__ = ["STYLE", "style"]
+__all__ = ["PALETTE", "STYLE", "style"]
+
+#: The colour cycle C0-C6: Okabe & Ito's palette for colour-blind readers (blue, orange, green, vermillion,
+#: reddish purple, sky blue, black), in an order that keeps C3, the companion's highlight, a red.
+PALETTE = ("#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000")
 
 #: rcParams for plots that read well on a projector and in the HTML book.
 STYLE = {
+    "axes.prop_cycle": cycler(color=PALETTE),
     "figure.figsize": (7.0, 4.0),
     "figure.dpi": 100,
     "savefig.dpi": 100,

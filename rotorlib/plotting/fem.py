@@ -56,7 +56,7 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     for n in harmonics:
         ax.plot(s, n * s, color="0.75", lw=0.9, zorder=1)
         end = min(s[-1], top / n)
-        ax.annotate(f"{n}P", (end, n * end), fontsize="x-small", color="0.45", xytext=(2, 2),
+        ax.annotate(f"{n}P", (end, n * end), fontsize="small", color="0.45", xytext=(2, 2),
                     textcoords="offset points")
     for j in range(diagram.frequencies.shape[1]):
         ax.plot(s, diagram.frequencies[:, j], lw=2, label=f"mode {j + 1}", zorder=2)

@@ -159,7 +159,7 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     frequencies : array_like, shape (n,)
         Forcing frequencies.
     amplitudes : array_like, shape (n, 2)
-        |X1| and |X2| at ``frequencies``.
+        ``|X1|`` and ``|X2|`` at ``frequencies``.
     anti_resonance : float, optional
         A frequency to mark (where the forced mass stands still).
     title : str, optional
@@ -181,7 +181,7 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     _text(title, "title")
     ax_m, ax_f = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 2]})
     mode_components(modal, ax=ax_m, labels=["m1", "m2"])
-    ax_m.legend(fontsize="x-small")
+    ax_m.legend(fontsize="small")
     ax_f.semilogy(w, amp[:, 0], label="|X1|, mass 1 (forced)")
     ax_f.semilogy(w, amp[:, 1], label="|X2|, mass 2")
     for wn in modal.frequencies:
@@ -193,7 +193,7 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     ax_f.set_ylabel("amplitude / (P1/k1)")
     if title:
         ax_f.set_title(title, fontsize="medium")
-    ax_f.legend(loc="upper right", fontsize="x-small")
+    ax_f.legend(loc="upper right", fontsize="small")
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.25)
     return ax_m, ax_f
 
@@ -277,7 +277,7 @@ def rotating_beam_frame(fig, modes, *, errors=None, title=None):
     ax.set_ylim(-1.1, 1.1)
     if title:
         ax.set_title(title, fontsize="medium")
-    ax.legend(fontsize="x-small", loc="lower left")
+    ax.legend(fontsize="small", loc="lower left")
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9)
     return ax
 
@@ -435,7 +435,7 @@ def _label_pinned(ax, reach, named_sets):
     """One label per cluster of off-scale multipliers pinned close together at the edge of the view.
 
     ``named_sets`` is a sequence of (name or None, multipliers); a cluster's label lists the moduli of every
-    set in it ("pieces |Λ| = 4.25, accurate 4.16"), so pinned markers on top of each other get one legible
+    set in it ("pieces ``|Λ|`` = 4.25, accurate 4.16"), so pinned markers on top of each other get one legible
     label instead of several printed over each other.
     """
     points = []
@@ -464,13 +464,13 @@ def _label_pinned(ax, reach, named_sets):
         # below it; a point at the left or right edge gets a label that starts or ends there.
         ha = "left" if anchor.real < -0.5 * reach else "right" if anchor.real > 0.5 * reach else "center"
         dx = 4 if ha == "left" else -4 if ha == "right" else 0
-        ax.annotate(", ".join(parts), (anchor.real, anchor.imag), fontsize="x-small", ha=ha,
+        ax.annotate(", ".join(parts), (anchor.real, anchor.imag), fontsize="small", ha=ha,
                     va="top" if anchor.imag >= 0 else "bottom", textcoords="offset points",
                     xytext=(dx, -9 if anchor.imag >= 0 else 9))
 
 
 def _draw_multipliers(ax, multipliers, reach, marker, *, labels=True, **style):
-    """Multipliers as markers; those beyond the view at its edge (same direction), labelled with |Λ|.
+    """Multipliers as markers; those beyond the view at its edge (same direction), labelled with ``|Λ|``.
 
     ``labels=False`` leaves the labels to :func:`_label_pinned` (several sets drawn in one view).
     """
@@ -502,7 +502,7 @@ def transition_matrix_frame(fig, t, entry, edges, averages, multipliers, referen
     averages : array_like, shape (k,)
         The constant of each piece.
     multipliers : array_like of complex, shape (m,)
-        Multipliers of the piecewise-constant product (crosses; beyond |Λ| = 3 drawn at the edge of the view
+        Multipliers of the piecewise-constant product (crosses; beyond ``|Λ|`` = 3 drawn at the edge of the view
         and labelled with their modulus).
     reference : array_like of complex, shape (m,)
         Accurate multipliers (circles).
@@ -610,7 +610,7 @@ def floquet_exponent_frame(fig, exponents, t, response, *, period, marks=None, b
     """Characteristic exponents in the complex plane (left) and a free response over several periods (right).
 
     The exponents s = ln(Λ)/T of Floquet multipliers Λ spread out what the unit circle crowds at its centre:
-    a well-damped system has |Λ| = e^{T Re s} near zero, but Re s readable. The stability boundary Re s = 0
+    a well-damped system has ``|Λ|`` = e^{T Re s} near zero, but Re s readable. The stability boundary Re s = 0
     is drawn; exponents beyond the fixed view are drawn at its edge and labelled with their real part.
 
     Parameters
@@ -670,14 +670,14 @@ def floquet_exponent_frame(fig, exponents, t, response, *, period, marks=None, b
               label="exponents")
     for s in exponents[(exponents.real < lo) | (exponents.real > hi)]:
         edge = lo if s.real < lo else hi
-        ax_s.annotate(f"Re s = {s.real:.3g}", (edge, s.imag), fontsize="x-small",
+        ax_s.annotate(f"Re s = {s.real:.3g}", (edge, s.imag), fontsize="small",
                       ha="left" if s.real < lo else "right", va="bottom", textcoords="offset points",
                       xytext=(4 if s.real < lo else -4, 5))
     ax_s.set_xlim(*xlim)
     ax_s.set_ylim(*ylim)
     ax_s.set_xlabel("Re s")
     ax_s.set_ylabel("Im s")
-    ax_s.legend(fontsize="x-small", loc="lower left")
+    ax_s.legend(fontsize="small", loc="lower left")
     span = t[-1] - t[0]
     if span > 0 and span / period <= 100:
         for k in np.arange(np.ceil(t[0] / period), np.floor(t[-1] / period) + 1):
@@ -795,13 +795,13 @@ def hover_stability_frame(fig, lock_numbers, loci, damping_ratios, roots, *, loc
     ax_s.set_ylim(*ylim)
     ax_s.set_xlabel("Re s [per rev]")
     ax_s.set_ylabel("Im s [per rev]")
-    ax_s.legend(fontsize="x-small", loc="upper left")
+    ax_s.legend(fontsize="small", loc="upper left")
     if zoom is not None:      # below the legend, left of the higher modes' loci (Re s > -1.1 in the default view)
         ax_in = ax_s.inset_axes([0.04, 0.13, 0.42, 0.5])
         plane(ax_in, False)
         ax_in.set_ylim(*zoom)
-        ax_in.tick_params(labelsize="x-small", length=2, pad=1)
-        ax_in.text(0.03, 0.95, "enlarged", transform=ax_in.transAxes, fontsize="x-small", va="top")
+        ax_in.tick_params(labelsize="small", length=2, pad=1)
+        ax_in.text(0.03, 0.95, "enlarged", transform=ax_in.transAxes, fontsize="small", va="top")
     for k in range(zeta.shape[1]):
         ax_z.plot(gammas, zeta[:, k], color=f"C{k % 10}", lw=1.5, label=f"mode {k + 1}")
     if rigid_zeta is not None:
@@ -812,7 +812,7 @@ def hover_stability_frame(fig, lock_numbers, loci, damping_ratios, roots, *, loc
     ax_z.set_ylim(min(0.0, float(np.min(zeta))), top)
     ax_z.set_xlabel("Lock number γ")
     ax_z.set_ylabel("damping ratio ζ")
-    ax_z.legend(fontsize="x-small", loc="upper left")
+    ax_z.legend(fontsize="small", loc="upper left")
     if title:
         fig.suptitle(title, fontsize="medium")
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.88, wspace=0.25)

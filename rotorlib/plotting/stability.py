@@ -68,7 +68,7 @@ def root_locus_plot(result, *, ax=None):
         ax.plot(branch.real[0], branch.imag[0], "o", color=line.get_color(), ms=4)
         ax.plot(branch.real[-1], branch.imag[-1], "x", color=line.get_color(), ms=6)
         for k in marks:
-            ax.annotate(f"{p[k]:.3g}", (branch.real[k], branch.imag[k]), fontsize="x-small",
+            ax.annotate(f"{p[k]:.3g}", (branch.real[k], branch.imag[k]), fontsize="small",
                         textcoords="offset points", xytext=(3, 3))
     return _frame(ax, "root locus (o first, x last parameter value)")
 
@@ -76,7 +76,7 @@ def root_locus_plot(result, *, ax=None):
 def floquet_multipliers(result, *, ax=None):
     """Plot the multipliers of a :class:`~rotorlib.results.FloquetResult` and the unit circle.
 
-    The view reaches |Λ| = 3 at most; a multiplier beyond is drawn at its edge, labelled with its modulus.
+    The view reaches ``|Λ|`` = 3 at most; a multiplier beyond is drawn at its edge, labelled with its modulus.
 
     Parameters
     ----------

@@ -8,8 +8,8 @@ in modal coordinates :math:`x = \Phi q` the equations decouple into single
 oscillators (Eqs. (1.58)-(1.61)), each solved exactly by
 :mod:`rotorlib.vibration.sdof`.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Sections 1.5, 1.8-1.9, Eqs. (1.22)-(1.27), (1.50)-(1.61).
 Meirovitch, *Fundamentals of Vibrations* (2002), Chapter 7.
 """

@@ -13,8 +13,8 @@ of the first kind and sn a Jacobi elliptic function. The linearized equation
 :math:`\ddot\theta + \omega_0^2\theta = 0` gives :math:`\theta_0\cos\omega_0 t`
 and the period :math:`2\pi/\omega_0` at any amplitude.
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Section 1.7, Eqs. (1.45)-(1.48).
 Lawden, *Elliptic Functions and Applications* (1989), Section 5.2.
 """

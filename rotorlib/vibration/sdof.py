@@ -16,8 +16,8 @@ where the textbook form loses digits: through critical damping
 (:math:`\beta \to 1`, where the particular solution divides by
 :math:`1-\beta^2`).
 
-References
-----------
+.. rubric:: References
+
 Ganguli & Panchore (2016), Sections 1.1-1.4, Eqs. (1.2)-(1.21).
 Rao, *Mechanical Vibrations* (2004), Chapters 2-3.
 """

@@ -18,7 +18,7 @@ matplotlib only when a figure is drawn.
 """
 
 from .aero import FLAP_EXPLORER_CONTROLS, flap_explorer, inflow_explorer
-from .core import MAX_FRAMES, MAX_OPTIONS, live, scrubber
+from .core import LABELS, MAX_FRAMES, MAX_OPTIONS, live, scrubber
 from .fem import rotating_beam_explorer
 from .rotor import forward_flight_explorer, hover_stability_explorer
 from .stability import flap_stability_explorer, mathieu_explorer, transition_matrix_explorer
@@ -27,6 +27,7 @@ from .vibration import beam_mode_explorer, forced_vibration_explorer, free_vibra
 
 __all__ = [
     "FLAP_EXPLORER_CONTROLS",
+    "LABELS",
     "MAX_FRAMES",
     "MAX_OPTIONS",
     "beam_mode_explorer",

@@ -21,7 +21,44 @@ import numpy as np
 from .. import _validation as _v
 from .._validation import _describe
 
-__all__ = ["MAX_FRAMES", "MAX_OPTIONS", "live", "scrubber"]
+__all__ = ["LABELS", "MAX_FRAMES", "MAX_OPTIONS", "live", "scrubber"]
+
+#: The slider label of each explorer parameter: its symbol and unit, as the pages write them. A name not
+#: listed is shown as it is.
+LABELS = {
+    "damping_ratio": "ζ",
+    "natural_frequency": "ωₙ [rad/s]",
+    "x0": "x₀",
+    "v0": "v₀ [1/s]",
+    "duration": "t [s]",
+    "frequency_ratio": "ω/ωₙ",
+    "beta_max": "largest ω/ωₙ shown",
+    "periods": "periods shown",
+    "mass_ratio": "m₂/m₁",
+    "stiffness_ratio": "k₂/k₁",
+    "points": "points",
+    "boundary": "ends",
+    "mode": "mode",
+    "advance_ratio": "μ",
+    "lock_number": "γ",
+    "n_harmonics": "harmonics",
+    "flap_frequency": "ν [/rev]",
+    "thrust_coefficient": "C_T",
+    "disk_angle_deg": "α [°]",
+    "model": "inflow model",
+    "collective": "θ₀ [°]",
+    "cyclic_sin": "θ₁ₛ [°]",
+    "inflow": "inflow",
+    "speed": "λ = Ω√(mL⁴/EI)",
+    "root": "root",
+    "n_elements": "elements",
+    "n_modes": "modes",
+    "n_nodes": "nodes per element",
+    "nodes": "node placement",
+    "n_steps": "steps per period",
+    "a": "a",
+    "q": "q",
+}
 
 #: Most pictures one scrubber renders (each is stored in the notebook).
 MAX_FRAMES = 200
@@ -134,10 +171,10 @@ def live(draw, *, figsize=(9.0, 3.6), **sliders):
         if isinstance(spec, tuple):
             lo, hi, step = spec
             slider = ipywidgets.IntSlider if isinstance(lo, int) else ipywidgets.FloatSlider
-            controls[name] = slider(value=lo, min=lo, max=hi, step=step, description=name,
+            controls[name] = slider(value=lo, min=lo, max=hi, step=step, description=LABELS.get(name, name),
                                     continuous_update=False, style={"description_width": "initial"})
         else:
-            controls[name] = ipywidgets.SelectionSlider(options=spec, description=name,
+            controls[name] = ipywidgets.SelectionSlider(options=spec, description=LABELS.get(name, name),
                                                         style={"description_width": "initial"})
 
     def _redraw(**params):
@@ -159,7 +196,7 @@ def _png(draw, params, figsize, dpi):
 
 
 def _label(value):
-    return f"{value:.3g}" if isinstance(value, (float, np.floating)) else str(value)
+    return f"{value:.4g}" if isinstance(value, (float, np.floating)) else str(value)
 
 
 def scrubber(draw, *, figsize=(9.0, 3.6), dpi=80, **values):
@@ -205,7 +242,7 @@ def scrubber(draw, *, figsize=(9.0, 3.6), dpi=80, **values):
     pictures = {}
     for combo in itertools.product(*(range(len(values[n])) for n in names)):
         params = {n: values[n][i] for n, i in zip(names, combo, strict=False)}
-        alt = escape(", ".join(f"{n} = {_label(v)}" for n, v in params.items()))
+        alt = escape(", ".join(f"{LABELS.get(n, n)} = {_label(v)}" for n, v in params.items()))
         pictures[combo] = ipywidgets.HTML(
             f'<img src="data:image/png;base64,{_png(draw, params, figsize, dpi)}" alt="{alt}" '
             'style="max-width:100%;height:auto">'
@@ -213,7 +250,7 @@ def scrubber(draw, *, figsize=(9.0, 3.6), dpi=80, **values):
 
     sliders = [
         ipywidgets.SelectionSlider(options=[(_label(v), i) for i, v in enumerate(values[n])], value=0,
-                                   description=n, style={"description_width": "initial"},
+                                   description=LABELS.get(n, n), style={"description_width": "initial"},
                                    layout={"width": "420px"})
         for n in names
     ]

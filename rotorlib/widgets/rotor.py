@@ -37,7 +37,7 @@ def _rotor():
 
 
 def _mode_pairs(first_row):
-    """Column pairs of each mode, lowest first, from roots ±iωₖ at γ = 0 (equal |Im s| pair up)."""
+    """Column pairs of each mode, lowest first, from roots ±iωₖ at γ = 0 (equal ``|Im s|`` pair up)."""
     order = np.argsort(np.abs(first_row.imag), kind="stable")
     return order.reshape(-1, 2)
 

@@ -105,7 +105,7 @@ def mathieu_explorer(fig, *, a, q):
     The multipliers (sixth-order Magnus, :func:`rotorlib.stability.floquet`) on the unit circle, in a fixed
     view of half-width 3 (larger ones pinned at its edge, labelled with their modulus), and y(t) over 10
     periods from y = 1, y' = 0 (DOP853) on a symlog axis, so that growth shows as straight envelopes. Since
-    det Φ = 1 the motion is bounded when |tr Φ| < 2, grows when |tr Φ| > 2, and |tr Φ| = 2 is a transition
+    det Φ = 1 the motion is bounded when ``|tr Φ|`` < 2, grows when ``|tr Φ|`` > 2, and ``|tr Φ|`` = 2 is a transition
     curve of the Ince-Strutt chart.
 
     Parameters
@@ -143,10 +143,10 @@ def flap_stability_explorer(fig, *, lock_number, advance_ratio, flap_frequency=1
     """One frame of the flap-stability explorer: multipliers and free flapping of the rigid blade (book §4.7).
 
     :meth:`rotorlib.flap.FlappingBlade.floquet` of β'' + C(ψ)β' + K(ψ)β = 0; left its characteristic exponents
-    s = ln(Λ)/2π per rev (principal band |Im s| ≤ 1/2) in a fixed view, with the stability boundary Re s = 0
+    s = ln(Λ)/2π per rev (principal band ``|Im s|`` ≤ 1/2) in a fixed view, with the stability boundary Re s = 0
     and the hover roots -γ/16 ± i√(ν² - (γ/16)²) folded into the band; right β(ψ) over 6 revolutions from
-    β = 0, β' = 1 (DOP853 on the same coefficients). The title gives the largest |Λ| and whether the
-    flapping decays. (The multipliers of a well-damped blade, |Λ| ≈ 0.04, would all sit on the centre of a
+    β = 0, β' = 1 (DOP853 on the same coefficients). The title gives the largest ``|Λ|`` and whether the
+    flapping decays. (The multipliers of a well-damped blade, ``|Λ|`` ≈ 0.04, would all sit on the centre of a
     unit circle; their exponents stay apart.)
 
     Parameters
