@@ -412,14 +412,17 @@ def elastic_element():
     _text(ax, right + 1.9 * e + np.array([0.1, 0.3]), r"$G + dG$", BLUE,
           fontsize=14)
     # bending moments (curved arrows)
-    for centre, t1, t2, label, pos in [
-            (left, 100, 250, r"$M$", np.array([-0.95, 0.75])),
-            (right, -70, 80, r"$M + dM$", np.array([0.95, -0.85]))]:
+    # M clockwise on the inboard face, M + dM anticlockwise on the outboard
+    # one (M = EI w'' for a blade bent concave up)
+    for centre, t1, t2, head, label, pos in [
+            (left, 100, 250, 100, r"$M$", np.array([-0.95, 0.75])),
+            (right, -70, 80, 80, r"$M + dM$", np.array([0.95, -0.85]))]:
         ax.add_patch(Arc(tuple(centre), 1.2, 1.2, theta1=t1, theta2=t2, lw=1.6,
                          color=PURPLE))
-        ang = np.radians(t2)
+        ang = np.radians(head)
+        sense = 1.0 if head == t2 else -1.0
         tip = centre + 0.6 * np.array([np.cos(ang), np.sin(ang)])
-        tangent = np.array([-np.sin(ang), np.cos(ang)])
+        tangent = sense * np.array([-np.sin(ang), np.cos(ang)])
         _arrow(ax, tip - 0.05 * tangent, tip + 0.02 * tangent, color=PURPLE,
                lw=1.6)
         _text(ax, centre + pos, label, PURPLE, fontsize=14)
