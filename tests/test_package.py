@@ -135,7 +135,8 @@ def test_notebook_is_in_the_book_and_checks_something(path):
     assert path.relative_to(ROOT).with_suffix("").as_posix() in toc, f"{path.name} is not in _toc.yml"
     code = [("".join(c["source"])) for c in json.loads(path.read_text())["cells"] if c["cell_type"] == "code"]
     assert "import rotorlib as rl" in code[0], "the first code cell imports rotorlib"
-    if path.parent.name == "validation":   # the report: one table, asserted as a whole
-        assert any("assert not failed" in c for c in code), "the validation report must fail on a failed claim"
+    if path.parent.name == "validation":   # the report: the claims recorded by the build's pages
+        assert any("rl.claims.load(" in c for c in code) and any("rl.claims.confirm(" in c for c in code), \
+            "the validation report must read the recorded claims and fail when a page records none"
     else:
-        assert sum("assert " in c for c in code) >= 2, "a chapter notebook needs check cells"
+        assert sum("rl.claims." in c for c in code) >= 2, "a chapter notebook needs check cells (rl.claims)"
