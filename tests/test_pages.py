@@ -17,7 +17,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 FOLDED = {"hide-input", "hide-cell", "remove-cell", "remove-input"}
 LONGEST_LINE = 80
-LONGEST_VISIBLE_CELL = 12   # lines: a parameter choice and a library call or two
+LONGEST_VISIBLE_CELL = 16   # lines: a parameter choice and a library call or two, one argument a line
 
 
 def _notebooks():
