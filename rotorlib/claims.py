@@ -152,6 +152,9 @@ def check(quantity, achieved, tolerance, *, reference, why="", at_least=False):
     tolerance = float(tolerance)
     if not (math.isfinite(tolerance) and tolerance > 0):
         raise ValueError(f"tolerance must be positive and finite, got {tolerance!r}")
+    if isinstance(achieved, (bool, np.bool_, str, bytes)):
+        raise TypeError(f"achieved must be a number or an array of numbers, got {_describe(achieved)} "
+                        "(a statement that holds or not is a claim for confirm)")
     try:
         values = np.asarray(achieved, dtype=float)
     except (TypeError, ValueError):
@@ -228,7 +231,11 @@ def load(directory):
         raise ValueError(f"directory must be a folder, got the file {str(folder)!r}")
     claims = []
     for path in sorted(folder.glob("*.jsonl")) if folder.is_dir() else ():
-        for line in path.read_text(encoding="utf-8").splitlines():
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             if line.strip():
-                claims.append(Claim(**json.loads(line)))
+                try:
+                    claims.append(Claim(**json.loads(line)))
+                except (ValueError, TypeError) as error:
+                    raise ValueError(f"directory holds a damaged record: {path.name}, line {number} "
+                                     f"({error})") from None
     return claims

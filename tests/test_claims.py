@@ -1,0 +1,78 @@
+"""rotorlib.claims: a claim prints one line, fails loudly, and is recorded only during a book build."""
+
+import math
+
+import pytest
+
+import rotorlib as rl
+from rotorlib.claims import DIRECTORY_VARIABLE, PAGE_VARIABLE
+
+
+@pytest.fixture
+def build(tmp_path, monkeypatch):
+    """The environment a book build gives a notebook's kernel."""
+    monkeypatch.setenv(DIRECTORY_VARIABLE, str(tmp_path))
+    monkeypatch.setenv(PAGE_VARIABLE, "chapters/ch09_test/99_page")
+    return tmp_path
+
+
+def test_a_claim_that_holds_prints_and_is_recorded(build, capsys):
+    rl.claims.check("cantilever βL", [1e-7, -3e-7], 5e-7, reference="Blevins (1979)", why="6-7 digits")
+    rl.claims.check("speed-up", [18.5, 12.0], 10, reference="RK4", at_least=True)
+    rl.claims.confirm("the coning grows", True, reference="the flap equation")
+    lines = capsys.readouterr().out.splitlines()
+    assert lines == ["cantilever βL, vs Blevins (1979): 3.0e-07 (allowed 5e-07; 6-7 digits)",
+                     "speed-up, vs RK4: 12 (required at least 10)",
+                     "the coning grows, as the flap equation: yes"]
+    recorded = rl.claims.load(build)
+    assert [c.quantity for c in recorded] == ["cantilever βL", "speed-up", "the coning grows"]
+    assert {c.page for c in recorded} == {"chapters/ch09_test/99_page"}
+    assert recorded[0].achieved == 3e-7 and recorded[0].margin == pytest.approx(0.6)
+    assert recorded[1].achieved == 12.0 and recorded[1].margin == pytest.approx(10 / 12)
+    assert recorded[2].tolerance is None and recorded[2].margin is None
+
+
+@pytest.mark.parametrize("call", [
+    lambda: rl.claims.check("x", 2e-6, 1e-6, reference="r"),
+    lambda: rl.claims.check("x", [1e-9, -2e-6], 1e-6, reference="r"),          # the worst entry counts
+    lambda: rl.claims.check("x", [9.0, 12.0], 10.0, reference="r", at_least=True),  # the smallest counts
+    lambda: rl.claims.confirm("x", False, reference="r"),
+])
+def test_a_failing_claim_raises_and_is_not_recorded(build, call):
+    with pytest.raises(rl.claims.ClaimFailed):
+        call()
+    assert rl.claims.load(build) == []
+    assert issubclass(rl.claims.ClaimFailed, AssertionError)   # a failed check stops the notebook
+
+
+def test_nothing_is_written_outside_a_build(tmp_path, monkeypatch):
+    monkeypatch.setenv(DIRECTORY_VARIABLE, str(tmp_path))
+    monkeypatch.delenv(PAGE_VARIABLE, raising=False)
+    rl.claims.check("x", 0.0, 1.0, reference="r")
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("achieved", [math.nan, [0.0, math.inf], [], True, "small", 1j])
+def test_a_non_result_is_refused_by_name(achieved):
+    with pytest.raises((TypeError, ValueError), match="achieved"):
+        rl.claims.check("x", achieved, 1e-3, reference="r")
+
+
+@pytest.mark.parametrize("tolerance", [0.0, -1e-3, math.inf, math.nan, "1e-3", None])
+def test_a_tolerance_must_be_positive_and_finite(tolerance):
+    with pytest.raises((TypeError, ValueError), match="tolerance"):
+        rl.claims.check("x", 0.0, tolerance, reference="r")
+
+
+def test_a_claim_names_its_reference():
+    with pytest.raises(TypeError, match="reference"):
+        rl.claims.check("x", 0.0, 1.0)   # keyword-only and required
+    with pytest.raises(ValueError, match="reference"):
+        rl.claims.check("x", 0.0, 1.0, reference="  ")
+
+
+def test_damaged_records_are_named(tmp_path):
+    (tmp_path / "page.jsonl").write_text('{"page": "p"\n')
+    with pytest.raises(ValueError, match="page.jsonl, line 1"):
+        rl.claims.load(tmp_path)
+    assert rl.claims.load(tmp_path / "missing") == []
