@@ -73,6 +73,6 @@ def test_a_claim_names_its_reference():
 
 def test_damaged_records_are_named(tmp_path):
     (tmp_path / "page.jsonl").write_text('{"page": "p"\n')
-    with pytest.raises(ValueError, match="page.jsonl, line 1"):
+    with pytest.raises(ValueError, match=r"page\.jsonl, line 1"):
         rl.claims.load(tmp_path)
     assert rl.claims.load(tmp_path / "missing") == []
