@@ -77,6 +77,8 @@ def test_equations_and_drawings(page):
     assert numbered == [], f"our own equations numbered beside the book's: {numbered} (use \\tag{{name}})"
     for figure in re.findall(r":::\{figure\}.*?:::", text, re.S):
         assert re.search(r"(?m)^:?alt:\s*\S", figure), f"a drawing without alt text: {figure[:80]}"
+        # MyST keeps only the first line of ":alt: ..." and moves indented continuations into the caption
+        assert not re.search(r"(?m)^:alt:.*\n  \S", figure), f"a multi-line :alt: is cut: {figure[:80]}"
 
 
 def test_every_chapter_has_three_exercises_with_folded_solutions():
