@@ -16,9 +16,9 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon
 
 HERE = Path(__file__).resolve().parent
 PREVIEW = None            # a folder to also write PNG previews to, or None
