@@ -13,9 +13,9 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import FancyArrowPatch  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import FancyArrowPatch
 
 HERE = Path(__file__).resolve().parent
 BLUE, VERMILLION, GREEN, ORANGE = "#0072B2", "#D55E00", "#009E73", "#E69F00"
@@ -39,7 +39,7 @@ def panel(ax, local, title, colour):
     fine = np.linspace(0, 2 * np.pi, 400)
     ax.plot(fine, response(fine), color="0.55", lw=1.5, zorder=1)
     ax.axhline(0, color="black", lw=1.2, zorder=2)
-    for e, x in enumerate(edges):
+    for x in edges:
         ax.plot([x, x], [-0.07, 0.07], color="black", lw=1.6, zorder=3)
     for e in range(N_ELEMENTS):
         ax.annotate("", (edges[e] + 0.04, -0.2), (edges[e + 1] - 0.04, -0.2),
