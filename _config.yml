@@ -41,6 +41,9 @@ sphinx:
     - sphinx.ext.autodoc
     - numpydoc
   config:
+    numfig: false   # our drawings are not numbered: "Fig. 11" would read as the book's Fig. 1.11
+    html_context:
+      default_mode: auto   # the theme logs a console error when no colour mode is set
     numpydoc_show_class_members: false   # members are listed by autodoc itself
     numpydoc_class_members_toctree: false
     autodoc_member_order: bysource

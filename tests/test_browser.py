@@ -155,9 +155,14 @@ BROKEN_IMAGES = """() => Array.from(document.images)
   .map(img => img.src.slice(0, 80))"""
 
 
+# Pictures may be shown smaller than drawn only so far that their smallest text stays about 9 px tall on a
+# 1280-pixel screen: the frames' text is at least 9 pt (tests/test_plotting.py), 10 px at the scrubbers'
+# 80 dpi, so a scrubber must keep 90 % of its size; a figure's smallest text (a 12-pt style's "small",
+# 10 pt) is 14 px at 100 dpi, so a figure may shrink to 65 %.
 SHRUNK_PICTURES = """() => Array.from(document.querySelectorAll('.widget-html img, .cell_output img'))
-  .filter(img => img.offsetParent !== null && img.naturalWidth > 0 && img.clientWidth < 0.8 * img.naturalWidth)
-  .map(img => `${img.alt || img.src.slice(0, 40)}: ${img.clientWidth} of ${img.naturalWidth} px`)"""
+  .filter(img => img.offsetParent !== null && img.naturalWidth > 0)
+  .filter(img => img.clientWidth < (img.closest('.widget-html') ? 0.9 : 0.65) * img.naturalWidth)
+  .map(img => `${img.alt || img.src.slice(-20)}: ${img.clientWidth} of ${img.naturalWidth} px`)"""
 
 LINKS = """() => Array.from(document.querySelectorAll('a[href]')).map(a => a.href)"""
 
@@ -208,7 +213,7 @@ def test_page_renders_offline(page, site, path):
         shots.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(shots / (path.replace("/", "__") + ".png")), full_page=True)
     assert page.evaluate(BROKEN_IMAGES) == [], "some images did not load"
-    assert page.evaluate(SHRUNK_PICTURES) == [], "pictures shown below 80 % of their size: legends become illegible"
+    assert page.evaluate(SHRUNK_PICTURES) == [], "pictures shrunk so far that their labels become illegible"
     assert _broken_links(page, site) == [], "links or cross-references that do not resolve"
     assert page.escaped == [], f"requests tried to leave the machine: {page.escaped}"
     assert page.errors == [], f"JavaScript errors: {page.errors}"

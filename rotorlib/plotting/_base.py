@@ -18,7 +18,7 @@ STYLE = {
     "figure.figsize": (7.0, 4.0),
     "figure.dpi": 100,
     "savefig.dpi": 100,
-    "font.size": 11,
+    "font.size": 12,
     "axes.grid": True,
     "grid.alpha": 0.35,
     "axes.spines.top": False,
