@@ -239,9 +239,12 @@ def test_scrubber_works_without_kernel(page, site, path):
     handle.focus()
     for _ in range(3):
         handle.press("ArrowRight")
-    page.wait_for_timeout(300)
-    after = box.evaluate(VISIBLE_IMAGE)
-    assert len(after) == 1 and after != before, "slider moved but the picture stayed"
+    for _ in range(50):   # the widgets answer within ~100 ms, later on a loaded machine
+        page.wait_for_timeout(100)
+        after = box.evaluate(VISIBLE_IMAGE)
+        if after != before:
+            break
+    assert len(after) == 1 and after != before, "slider moved but the picture stayed (for 5 s)"
     assert page.escaped == [] and page.errors == []
 
 
