@@ -106,3 +106,22 @@ def test_live_cells_are_announced():
             if "Run this notebook for live sliders" not in " ".join(text.split()):
                 silent.append(page)
     assert silent == []
+
+
+def test_drawings_are_reproduced_by_their_scripts(tmp_path):
+    """Every SVG of book/figures is written, byte for byte, by the scripts beside it, and every one is used."""
+    import shutil
+    import subprocess
+    import sys
+
+    figures = ROOT / "book" / "figures"
+    copy = tmp_path / "figures"
+    shutil.copytree(figures, copy, ignore=shutil.ignore_patterns("*.svg", "__pycache__"))
+    for script in sorted(copy.glob("ch*.py")):
+        subprocess.run([sys.executable, str(script)], check=True, capture_output=True, cwd=tmp_path)
+    committed = {p.name: p.read_bytes() for p in figures.glob("*.svg")}
+    written = {p.name: p.read_bytes() for p in copy.glob("*.svg")}
+    assert sorted(written) == sorted(committed), "SVGs without a script, or scripts whose SVG is not committed"
+    assert [n for n in committed if committed[n] != written[n]] == [], "SVGs that differ from their script's output"
+    sources = "".join((ROOT / f"{page}.ipynb").read_text() for page in NOTEBOOKS)
+    assert [n for n in committed if n not in sources] == [], "drawings no page shows"

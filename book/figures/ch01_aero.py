@@ -17,39 +17,12 @@ Run ``python book/figures/ch01_aero.py``; the output is deterministic
 (fixed SVG hash salt, no date), so rerunning it changes no file.
 """
 
-from pathlib import Path
-
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from _drawing import BLUE, GREEN, ORANGE, PURPLE, SKY, STYLE, VERMILLION, canvas, save
 from matplotlib.patches import Arc, FancyArrowPatch, Polygon
 
-HERE = Path(__file__).resolve().parent
-BLUE, VERMILLION, GREEN, ORANGE = "#0072B2", "#D55E00", "#009E73", "#E69F00"
-SKY, PURPLE = "#56B4E9", "#CC79A7"
-
-plt.rcParams["svg.hashsalt"] = "rotorlib"
-plt.rcParams["svg.fonttype"] = "path"
-plt.rcParams["font.size"] = 13
-plt.rcParams["mathtext.fontset"] = "dejavusans"
-
-
-def _canvas(width, height, xlim, ylim):
-    fig, ax = plt.subplots(figsize=(width, height))
-    ax.set_xlim(*xlim)
-    ax.set_ylim(*ylim)
-    ax.set_aspect("equal")
-    ax.axis("off")
-    return fig, ax
-
-
-def _save(fig, name):
-    path = HERE / name
-    fig.savefig(path, metadata={"Date": None}, bbox_inches="tight")
-    plt.close(fig)
-    return path
+plt.rcParams.update(STYLE)
 
 
 def _arrow(ax, start, end, color="black", lw=1.6, both=False, scale=16):
@@ -77,7 +50,7 @@ def _slipstream_radius(z):
 
 
 def hover_control_volume():
-    fig, ax = _canvas(8.0, 7.6, (-3.4, 3.6), (-4.6, 2.4))
+    fig, ax = canvas(8.0, 7.6, (-3.4, 3.6), (-4.6, 2.4))
     z = np.linspace(-4.0, 1.9, 300)
     rad = _slipstream_radius(z)
     for sign in (-1, 1):
@@ -117,11 +90,11 @@ def hover_control_volume():
            scale=10)
     _text(ax, (-1.5, -4.35), r"$A_4 = A/2$", fontsize=12)
     _text(ax, (-2.6, 1.9), "slipstream\nboundary", BLUE, fontsize=12)
-    return _save(fig, "ch01_aero_hover_cv.svg")
+    return save(fig, "ch01_aero_hover_cv.svg")
 
 
 def forward_control_volume():
-    fig, ax = _canvas(10.0, 6.2, (-5.0, 6.0), (-3.4, 3.2))
+    fig, ax = canvas(10.0, 6.2, (-5.0, 6.0), (-3.4, 3.2))
     alpha = np.radians(15.0)
     # the disk, front (left) edge lower: tilted forward by alpha
     along = np.array([np.cos(alpha), np.sin(alpha)])     # towards the rear
@@ -178,7 +151,7 @@ def forward_control_volume():
     _text(ax, far + np.array([-0.4, -0.45]),
           r"far wake: extra $2v_i$ along $-T$", BLUE, fontsize=12)
     _text(ax, (3.6, 2.5), r"$\dot m = \rho A U$", BLUE, fontsize=14)
-    return _save(fig, "ch01_aero_forward_cv.svg")
+    return save(fig, "ch01_aero_forward_cv.svg")
 
 
 def _airfoil(chord=3.0, thickness=0.12, n=80):
@@ -298,11 +271,11 @@ def blade_section():
     _arrow(ax, (2.2, -1.6), (0.9, -1.6), color="black", lw=1.2, scale=12)
     _text(ax, (2.4, -1.6), "blade motion", fontsize=11, ha="left")
     fig.tight_layout()
-    return _save(fig, "ch01_aero_section.svg")
+    return save(fig, "ch01_aero_section.svg")
 
 
 def flapping_blade():
-    fig, ax = _canvas(10.0, 6.0, (-1.6, 8.4), (-1.6, 4.4))
+    fig, ax = canvas(10.0, 6.0, (-1.6, 8.4), (-1.6, 4.4))
     beta = np.radians(20.0)
     e = np.array([np.cos(beta), np.sin(beta)])
     n = np.array([-np.sin(beta), np.cos(beta)])
@@ -348,7 +321,7 @@ def flapping_blade():
     ax.plot([p[0], p[0]], [0, p[1]], color=BLUE, lw=1.0, ls=(0, (3, 2)))
     _text(ax, (p[0] - 0.1, 0.25), r"$y\sin\beta$", BLUE, fontsize=12,
           ha="right")
-    return _save(fig, "ch01_aero_flap.svg")
+    return save(fig, "ch01_aero_flap.svg")
 
 
 def elastic_element():
@@ -437,7 +410,7 @@ def elastic_element():
     _text(ax, (0.3, 2.85), "(b) forces and moments on the slice dx",
           fontsize=13)
     fig.tight_layout()
-    return _save(fig, "ch01_aero_elastic.svg")
+    return save(fig, "ch01_aero_elastic.svg")
 
 
 if __name__ == "__main__":

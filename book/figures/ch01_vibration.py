@@ -12,39 +12,12 @@ Run ``python book/figures/ch01_vibration.py``; the output is deterministic
 (fixed SVG hash salt, no date), so rerunning it changes no file.
 """
 
-from pathlib import Path
-
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from _drawing import BLUE, GREEN, SKY, STYLE, VERMILLION, canvas, save
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle
 
-HERE = Path(__file__).resolve().parent
-BLUE, VERMILLION, GREEN, ORANGE = "#0072B2", "#D55E00", "#009E73", "#E69F00"
-SKY, PURPLE = "#56B4E9", "#CC79A7"
-
-plt.rcParams["svg.hashsalt"] = "rotorlib"
-plt.rcParams["svg.fonttype"] = "path"
-plt.rcParams["font.size"] = 13
-plt.rcParams["mathtext.fontset"] = "dejavusans"
-
-
-def _canvas(width, height, xlim, ylim):
-    fig, ax = plt.subplots(figsize=(width, height))
-    ax.set_xlim(*xlim)
-    ax.set_ylim(*ylim)
-    ax.set_aspect("equal")
-    ax.axis("off")
-    return fig, ax
-
-
-def _save(fig, name):
-    path = HERE / name
-    fig.savefig(path, metadata={"Date": None}, bbox_inches="tight")
-    plt.close(fig)
-    return path
+plt.rcParams.update(STYLE)
 
 
 def _arrow(ax, start, end, color="black", lw=1.4, style="-|>", both=False):
@@ -89,7 +62,7 @@ def _spring(ax, x0, x1, y, coils=6, height=0.16, color="black"):
 
 def two_dof():
     """Wall, spring k1, mass m1, spring k2, mass m2, with x1, x2, P1, P2."""
-    fig, ax = _canvas(8.0, 3.0, (-0.6, 8.4), (-0.7, 2.6))
+    fig, ax = canvas(8.0, 3.0, (-0.6, 8.4), (-0.7, 2.6))
     _hatch_wall(ax, 0.0, -0.4, 1.8)
     _hatch_ground(ax, 0.0, 8.2, -0.4)
     y, h, w = 0.7, 1.1, 1.3
@@ -135,7 +108,7 @@ def two_dof():
             fontsize=14,
             color=GREEN,
         )
-    return _save(fig, "ch01_vibration_two_dof.svg")
+    return save(fig, "ch01_vibration_two_dof.svg")
 
 
 def _beam_axes(ax, length):
@@ -173,7 +146,7 @@ def _length_bar(ax, length, y=-0.75):
 def cantilever():
     """Clamped at x = 0, free at x = L, first-mode deflection w(x)."""
     length = 6.0
-    fig, ax = _canvas(8.6, 3.6, (-2.9, 9.6), (-1.25, 1.9))
+    fig, ax = canvas(8.6, 3.6, (-2.9, 9.6), (-1.25, 1.9))
     _hatch_wall(ax, 0.0, -0.9, 0.9, depth=0.3)
     lam = 1.875104068711961  # first root, cos cosh = -1
     x = np.linspace(0.0, 1.0, 201)
@@ -216,13 +189,13 @@ def cantilever():
         fontsize=13,
         color=GREEN,
     )
-    return _save(fig, "ch01_vibration_cantilever.svg")
+    return save(fig, "ch01_vibration_cantilever.svg")
 
 
 def pinned_free():
     """Pinned (simply supported) at x = 0, free at x = L, first elastic mode."""
     length = 6.0
-    fig, ax = _canvas(8.6, 3.6, (-2.9, 9.6), (-1.25, 1.9))
+    fig, ax = canvas(8.6, 3.6, (-2.9, 9.6), (-1.25, 1.9))
     lam = 3.926602312047919  # first elastic root
     x = np.linspace(0.0, 1.0, 201)
     shape = np.sin(lam * x) + np.sin(lam) / np.sinh(lam) * np.sinh(lam * x)
@@ -278,7 +251,7 @@ def pinned_free():
         fontsize=13,
         color=GREEN,
     )
-    return _save(fig, "ch01_vibration_pinned_free.svg")
+    return save(fig, "ch01_vibration_pinned_free.svg")
 
 
 def main():

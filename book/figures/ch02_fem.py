@@ -14,18 +14,14 @@ script and deterministically (fixed SVG hash salt, no date):
 Colours are Okabe-Ito (colour-blind safe).
 """
 
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("svg")
 import matplotlib.pyplot as plt
 import numpy as np
+from _drawing import BLACK, BLUE, GREEN, HERE, PURPLE, SKY, VERMILLION
 from matplotlib.patches import Arc, FancyArrowPatch, Rectangle
-
-HERE = Path(__file__).resolve().parent
-BLUE, VERMILLION, GREEN, ORANGE = "#0072B2", "#D55E00", "#009E73", "#E69F00"
-PURPLE, SKY, BLACK = "#CC79A7", "#56B4E9", "black"
 
 plt.rcParams["svg.hashsalt"] = "rotorlib"
 plt.rcParams["font.size"] = 13

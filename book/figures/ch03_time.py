@@ -8,17 +8,15 @@ condition q(0) = q(2π) that joins the ends.
 Run:  python book/figures/ch03_time.py
 """
 
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from _drawing import BLUE, GREEN, HERE, VERMILLION
 from matplotlib.patches import FancyArrowPatch
 
-HERE = Path(__file__).resolve().parent
-BLUE, VERMILLION, GREEN, ORANGE = "#0072B2", "#D55E00", "#009E73", "#E69F00"
 N_ELEMENTS, N_NODES = 4, 5
 
 

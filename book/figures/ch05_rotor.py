@@ -11,18 +11,16 @@ script and deterministically (fixed SVG hash salt, no date):
   root, bending in flap under its centrifugal tension, after Fig. 1.21.
 """
 
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from _drawing import BLUE, GREEN, HERE, VERMILLION
 from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon
 
-HERE = Path(__file__).resolve().parent
 PREVIEW = None            # a folder to also write PNG previews to, or None
-BLUE, VERMILLION, GREEN = "#0072B2", "#D55E00", "#009E73"
 ORANGE, PURPLE, SKY = "#E69F00", "#CC79A7", "#56B4E9"
 plt.rcParams["svg.hashsalt"] = "rotorlib"
 plt.rcParams["font.size"] = 13
