@@ -60,5 +60,5 @@ sphinx:
       show_toc_level: 2
       navigation_with_keys: false
     nb_merge_streams: true
-    nb_render_markdown_format: gfm   # tables in Markdown cell outputs (the validation report)
+    nb_render_markdown_format: myst   # Markdown cell outputs (tables) with math and page links, as in the pages
     suppress_warnings: []

@@ -150,6 +150,20 @@ RAW_TEX = """() => {
   return left;
 }"""
 
+# MathJax's own error boxes (an environment it refuses), and $...$ left untypeset in the text (Markdown that
+# was not parsed for math, such as a table printed by a cell).
+MATH_ERRORS = """() => Array.from(document.querySelectorAll('mjx-merror')).map(e => e.textContent.slice(0, 60))"""
+RAW_DOLLARS = r"""() => {
+  const walker = document.createTreeWalker(document.querySelector('article') || document.body, NodeFilter.SHOW_TEXT);
+  const left = [];
+  while (walker.nextNode()) {
+    const node = walker.currentNode;
+    if (node.parentElement.closest('pre, code, script, style, mjx-container, .highlight, textarea')) continue;
+    if (/\$[^\s$][^$]*\$/.test(node.textContent)) left.push(node.textContent.trim().slice(0, 60));
+  }
+  return left;
+}"""
+
 BROKEN_IMAGES = """() => Array.from(document.images)
   .filter(img => !(img.complete && img.naturalWidth > 0))
   .map(img => img.src.slice(0, 80))"""
@@ -181,7 +195,7 @@ def _broken_links(page, site):
     broken = []
     for href in sorted(set(page.evaluate(LINKS))):
         parsed = urlparse(href)
-        if not href.startswith(site) or parsed.path.endswith((".ipynb", ".png", ".svg", ".zip")):
+        if not href.startswith(site) or "/_sources/" in parsed.path or parsed.path.endswith((".png", ".svg")):
             continue
         target = href.split("#")[0]
         ids = _anchors(page, target)
@@ -199,6 +213,8 @@ def test_page_renders_offline(page, site, path):
     if expect["math"]:
         assert page.locator("mjx-container").count() > 0, "MathJax typeset nothing"
     assert page.evaluate(RAW_TEX) == [], "raw TeX left on the page"
+    assert page.evaluate(MATH_ERRORS) == [], "MathJax could not typeset some equations"
+    assert page.evaluate(RAW_DOLLARS) == [], "$...$ left untypeset in the text"
     if expect["widgets"]:
         page.wait_for_selector(".widget-slider, .jupyter-widgets", timeout=15000)
         page.wait_for_function("() => document.querySelectorAll('.widget-html img').length > 0", timeout=15000)

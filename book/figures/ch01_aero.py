@@ -312,7 +312,7 @@ def flapping_blade():
     _arrow(ax, p, p + 1.9 * n, color=GREEN, lw=2.4)
     _text(ax, p + 2.15 * n, r"lift $L\,dy$", GREEN, fontsize=13)
     _arrow(ax, p, p + np.array([2.0, 0.0]), color=BLUE, lw=2.4)
-    _text(ax, p + np.array([2.4, 0.35]), r"centrifugal $\Omega^2 y\,dm$", BLUE,
+    _text(ax, p + np.array([2.4, 0.35]), r"centrifugal $\Omega^2 y\cos\beta\,dm$", BLUE,
           fontsize=13, ha="left")
     _arrow(ax, p + 0.02 * n, p - 1.2 * n, color=VERMILLION, lw=2.4)
     _text(ax, p - 1.3 * n + np.array([0.2, -0.05]),

@@ -78,7 +78,7 @@ def main():
     fig, axes = plt.subplots(2, 1, figsize=(10, 7.4), sharex=True)
     n_eq = N_NODES
     panel(axes[0], np.linspace(0, 1, n_eq),
-          f"equally spaced nodes ({N_NODES} per element, the book's choice)",
+          f"equally spaced nodes ({N_NODES} per element, the book's kind)",
           BLUE)
     panel(axes[1], lobatto(N_NODES),
           f"Gauss–Lobatto nodes ({N_NODES} per element, crowded towards "
