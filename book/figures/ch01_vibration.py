@@ -143,6 +143,13 @@ def _length_bar(ax, length, y=-0.75):
         ax.plot([x, x], [y - 0.1, y + 0.15], color="black", lw=0.8)
 
 
+def _end_conditions(ax, length, root_x, root):
+    """The boundary conditions written beside the root (``root`` at ``root_x``) and beside the free tip."""
+    tip = "free tip\n$w'' = 0,\\ w''' = 0$"
+    for x, y, text, ha in ((root_x, 1.45, root, "right"), (length + 0.15, 1.25, tip, "left")):
+        ax.text(x, y, text, ha=ha, va="center", fontsize=13, color=GREEN)
+
+
 def cantilever():
     """Clamped at x = 0, free at x = L, first-mode deflection w(x)."""
     length = 6.0
@@ -171,24 +178,7 @@ def cantilever():
         color=VERMILLION,
     )
     _length_bar(ax, length)
-    ax.text(
-        -0.45,
-        1.45,
-        "clamped root\n$w = 0,\\ w' = 0$",
-        ha="right",
-        va="center",
-        fontsize=13,
-        color=GREEN,
-    )
-    ax.text(
-        length + 0.15,
-        1.25,
-        "free tip\n$w'' = 0,\\ w''' = 0$",
-        ha="left",
-        va="center",
-        fontsize=13,
-        color=GREEN,
-    )
+    _end_conditions(ax, length, -0.45, "clamped root\n$w = 0,\\ w' = 0$")
     return save(fig, "ch01_vibration_cantilever.svg")
 
 
@@ -233,24 +223,7 @@ def pinned_free():
         color=VERMILLION,
     )
     _length_bar(ax, length, y=-0.95)
-    ax.text(
-        -0.5,
-        1.45,
-        "pinned root\n$w = 0,\\ w'' = 0$",
-        ha="right",
-        va="center",
-        fontsize=13,
-        color=GREEN,
-    )
-    ax.text(
-        length + 0.15,
-        1.25,
-        "free tip\n$w'' = 0,\\ w''' = 0$",
-        ha="left",
-        va="center",
-        fontsize=13,
-        color=GREEN,
-    )
+    _end_conditions(ax, length, -0.5, "pinned root\n$w = 0,\\ w'' = 0$")
     return save(fig, "ch01_vibration_pinned_free.svg")
 
 
