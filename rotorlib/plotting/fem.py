@@ -68,6 +68,7 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     ax.set_ylim(0, top)
     ax.set_xlabel("rotor speed λ = Ω√(mL⁴/EI)")
     ax.set_ylabel("frequency ω̄ = ω√(mL⁴/EI)")
-    ax.legend(fontsize="small", loc="upper left")
+    # beside the axes, past the nP labels at the right edge: inside, the top mode would run through it
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.08, 1.0))
     return ax
 
