@@ -21,14 +21,19 @@ HERE = Path(__file__).resolve().parent
 STYLE = {"svg.hashsalt": "rotorlib", "svg.fonttype": "path", "font.size": 13, "mathtext.fontset": "dejavusans"}
 
 
-def canvas(width, height, xlim, ylim):
-    """A figure of ``width`` x ``height`` inches whose one Axes shows ``xlim`` x ``ylim`` to scale, unframed."""
-    fig, ax = plt.subplots(figsize=(width, height))
+def frame(ax, xlim, ylim):
+    """Make ``ax`` show ``xlim`` x ``ylim`` to scale, unframed: a sheet to draw on."""
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
     ax.set_aspect("equal")
     ax.axis("off")
-    return fig, ax
+    return ax
+
+
+def canvas(width, height, xlim, ylim):
+    """A figure of ``width`` x ``height`` inches whose one Axes is a :func:`frame` of ``xlim`` x ``ylim``."""
+    fig, ax = plt.subplots(figsize=(width, height))
+    return fig, frame(ax, xlim, ylim)
 
 
 def save(fig, name):

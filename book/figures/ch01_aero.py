@@ -19,7 +19,7 @@ Run ``python book/figures/ch01_aero.py``; the output is deterministic
 
 import matplotlib.pyplot as plt
 import numpy as np
-from _drawing import BLUE, GREEN, ORANGE, PURPLE, SKY, STYLE, VERMILLION, canvas, save
+from _drawing import BLUE, GREEN, ORANGE, PURPLE, SKY, STYLE, VERMILLION, canvas, frame, save
 from matplotlib.patches import Arc, FancyArrowPatch, Polygon
 
 plt.rcParams.update(STYLE)
@@ -171,11 +171,7 @@ def blade_section():
     fig, axes = plt.subplots(1, 2, figsize=(13.0, 5.6),
                              gridspec_kw={"width_ratios": [1.0, 1.55]})
     # (a) top view: the blade at azimuth psi and the in-plane velocities
-    ax = axes[0]
-    ax.set_aspect("equal")
-    ax.axis("off")
-    ax.set_xlim(-1.45, 1.55)
-    ax.set_ylim(-1.35, 1.55)
+    ax = frame(axes[0], (-1.45, 1.55), (-1.35, 1.55))
     t = np.linspace(0, 2 * np.pi, 200)
     ax.plot(np.cos(t), np.sin(t), color="grey", lw=1.0, ls=(0, (4, 3)))
     psi = np.radians(60.0)
@@ -206,11 +202,7 @@ def blade_section():
           ha="left")
     _text(ax, (-0.2, 1.5), "(a) top view", fontsize=13)
     # (b) the section: velocities, angles and forces
-    ax = axes[1]
-    ax.set_aspect("equal")
-    ax.axis("off")
-    ax.set_xlim(-4.3, 4.4)
-    ax.set_ylim(-2.4, 3.4)
+    ax = frame(axes[1], (-4.3, 4.4), (-2.4, 3.4))
     theta, phi = np.radians(14.0), np.radians(6.0)
     # the section moves to the left; the air meets it from the left, and the
     # nose (on the left) is pitched up by theta
@@ -328,11 +320,7 @@ def elastic_element():
     fig, axes = plt.subplots(1, 2, figsize=(13.0, 5.0),
                              gridspec_kw={"width_ratios": [1.0, 1.25]})
     # (a) the deflected blade
-    ax = axes[0]
-    ax.set_aspect("equal")
-    ax.axis("off")
-    ax.set_xlim(-0.9, 6.2)
-    ax.set_ylim(-1.4, 3.0)
+    ax = frame(axes[0], (-0.9, 6.2), (-1.4, 3.0))
     x = np.linspace(0, 5.5, 200)
     w = 0.06 * x**2 + 0.004 * x**3
     ax.plot([0, 0], [-1.2, 2.6], color="black", lw=3)
@@ -356,11 +344,7 @@ def elastic_element():
     _text(ax, (0.75, 2.45), r"$\Omega$", ORANGE, fontsize=15)
     _text(ax, (2.6, 2.7), "(a) the deflected blade", fontsize=13)
     # (b) free body of the slice
-    ax = axes[1]
-    ax.set_aspect("equal")
-    ax.axis("off")
-    ax.set_xlim(-4.2, 4.6)
-    ax.set_ylim(-2.6, 3.0)
+    ax = frame(axes[1], (-4.2, 4.6), (-2.6, 3.0))
     slope = np.radians(14.0)
     e = np.array([np.cos(slope), np.sin(slope)])
     n = np.array([-np.sin(slope), np.cos(slope)])

@@ -17,7 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from _drawing import BLUE, GREEN, HERE, VERMILLION
+from _drawing import BLUE, GREEN, HERE, VERMILLION, frame
 from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon
 
 PREVIEW = None            # a folder to also write PNG previews to, or None
@@ -90,10 +90,7 @@ def top_view(ax):
     ax.text(0.35, -1.3, "tail", ha="left", fontsize=12)
     ax.text(0.0, -1.62, "$U_T = x + \\mu\\sin\\psi$ (in units of ΩR)",
             ha="center", fontsize=12)
-    ax.set_xlim(-1.7, 1.7)
-    ax.set_ylim(-1.75, 1.95)
-    ax.set_aspect("equal")
-    ax.axis("off")
+    frame(ax, (-1.7, 1.7), (-1.75, 1.95))
     ax.set_title("(a) seen from above", fontsize=14)
 
 
@@ -148,10 +145,7 @@ def side_view(ax):
             ha="center", fontsize=13)
     ax.text(0.0, -1.75, "($\\alpha_s < 0$: shaft tilted forward, "
             "the free stream adds to the inflow)", ha="center", fontsize=11)
-    ax.set_xlim(-1.9, 1.9)
-    ax.set_ylim(-1.9, 1.5)
-    ax.set_aspect("equal")
-    ax.axis("off")
+    frame(ax, (-1.9, 1.9), (-1.9, 1.5))
     ax.set_title("(b) side view (tilt exaggerated)", fontsize=14)
 
 
@@ -219,10 +213,7 @@ def hingeless_blade():
             "[\\frac{1}{2}(1 - x^2)\\,w']' = \\frac{\\gamma}{6}F$, "
             "$\\kappa = EI/(m\\Omega^2R^4) = 1/\\lambda^2$",
             fontsize=13, ha="center")
-    ax.set_xlim(-0.2, 2.35)
-    ax.set_ylim(-0.72, 1.0)
-    ax.set_aspect("equal")
-    ax.axis("off")
+    frame(ax, (-0.2, 2.35), (-0.72, 1.0))
     fig.subplots_adjust(left=0.01, right=0.99, top=0.99, bottom=0.01)
     return fig
 
