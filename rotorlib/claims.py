@@ -75,6 +75,11 @@ class Claim:
     at_least: bool = False
 
     @property
+    def achieved_text(self):
+        """The achieved value as the printed line shows it ("3.0e-07", "18.5"); "yes" for a statement."""
+        return "yes" if self.achieved is None else _number(self.achieved)
+
+    @property
     def margin(self):
         """The share of the allowance used (at most 1 for a claim that holds); None for a statement."""
         if self.tolerance is None:
@@ -99,11 +104,16 @@ def _number(x):
     return f"{x:.3g}" if 1e-3 <= abs(x) < 1e4 else f"{x:.1e}"
 
 
+def _record_path(directory, page):
+    """The file that holds ``page``'s records in ``directory`` (the book extension clears it before each read)."""
+    return Path(directory) / (page.replace("/", "__") + ".jsonl")
+
+
 def _record(claim):
     directory = os.environ.get(DIRECTORY_VARIABLE)
     if not directory or not claim.page:
         return
-    path = Path(directory) / (claim.page.replace("/", "__") + ".jsonl")
+    path = _record_path(directory, claim.page)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("a", encoding="utf-8") as stream:
         stream.write(json.dumps(asdict(claim), ensure_ascii=False) + "\n")

@@ -56,7 +56,8 @@ def _expectations(source):
     return {"math": bool(re.search(r"\$[^$\s]|\{math\}", text)), "figures": False, "widgets": False}
 
 
-PAGES = {("index" if f == _toc_files()[0] else f) + ".html": _expectations(f) for f in _toc_files()}
+_FILES = _toc_files()
+PAGES = {("index" if f == _FILES[0] else f) + ".html": _expectations(f) for f in _FILES}
 pytestmark = pytest.mark.browser
 
 

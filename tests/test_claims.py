@@ -30,6 +30,7 @@ def test_a_claim_that_holds_prints_and_is_recorded(build, capsys):
     assert recorded[0].achieved == 3e-7 and recorded[0].margin == pytest.approx(0.6)
     assert recorded[1].achieved == 12.0 and recorded[1].margin == pytest.approx(10 / 12)
     assert recorded[2].tolerance is None and recorded[2].margin is None
+    assert [c.achieved_text for c in recorded] == ["3.0e-07", "12", "yes"]   # as the lines above print them
 
 
 @pytest.mark.parametrize("call", [

@@ -34,11 +34,13 @@ from pathlib import Path
 
 from sphinx.util import logging
 
+from rotorlib.claims import DIRECTORY_VARIABLE as CLAIMS_DIRECTORY
+from rotorlib.claims import PAGE_VARIABLE as CLAIMS_PAGE
+from rotorlib.claims import _record_path
+
 LOGGER = logging.getLogger(__name__)
 REPORT = "chapters/validation/validation_report"
 EXECUTION_LIMIT = 60.0  # seconds per notebook; the execution page states it
-CLAIMS_DIRECTORY = "ROTORLIB_CLAIMS_DIR"  # as rotorlib.claims reads them
-CLAIMS_PAGE = "ROTORLIB_PAGE"
 
 
 def _claims_folder(app, config):
@@ -55,7 +57,7 @@ def _report_last(app, env, docnames):
 
 def _page_claims(app, docname, source):
     os.environ[CLAIMS_PAGE] = docname
-    (Path(os.environ[CLAIMS_DIRECTORY]) / (docname.replace("/", "__") + ".jsonl")).unlink(missing_ok=True)
+    _record_path(os.environ[CLAIMS_DIRECTORY], docname).unlink(missing_ok=True)
 
 
 def _execution_limit(app, env):

@@ -69,6 +69,11 @@ MAX_FIGSIZE = 40.0
 DPI_RANGE = (10, 300)
 
 
+def _description(name):
+    """A slider's label: the parameter's symbol and unit from :data:`LABELS`, or its name when not listed."""
+    return LABELS.get(name, name)
+
+
 def _check_draw(draw, names):
     """``draw`` must be callable as ``draw(fig, **params)`` with exactly these parameter names."""
     if not callable(draw):
@@ -171,10 +176,10 @@ def live(draw, *, figsize=(9.0, 3.6), **sliders):
         if isinstance(spec, tuple):
             lo, hi, step = spec
             slider = ipywidgets.IntSlider if isinstance(lo, int) else ipywidgets.FloatSlider
-            controls[name] = slider(value=lo, min=lo, max=hi, step=step, description=LABELS.get(name, name),
+            controls[name] = slider(value=lo, min=lo, max=hi, step=step, description=_description(name),
                                     continuous_update=False, style={"description_width": "initial"})
         else:
-            controls[name] = ipywidgets.SelectionSlider(options=spec, description=LABELS.get(name, name),
+            controls[name] = ipywidgets.SelectionSlider(options=spec, description=_description(name),
                                                         style={"description_width": "initial"})
 
     def _redraw(**params):
@@ -242,7 +247,7 @@ def scrubber(draw, *, figsize=(9.0, 3.6), dpi=80, **values):
     pictures = {}
     for combo in itertools.product(*(range(len(values[n])) for n in names)):
         params = {n: values[n][i] for n, i in zip(names, combo, strict=False)}
-        alt = escape(", ".join(f"{LABELS.get(n, n)} = {_label(v)}" for n, v in params.items()))
+        alt = escape(", ".join(f"{_description(n)} = {_label(v)}" for n, v in params.items()))
         pictures[combo] = ipywidgets.HTML(
             f'<img src="data:image/png;base64,{_png(draw, params, figsize, dpi)}" alt="{alt}" '
             'style="max-width:100%;height:auto">'
@@ -250,7 +255,7 @@ def scrubber(draw, *, figsize=(9.0, 3.6), dpi=80, **values):
 
     sliders = [
         ipywidgets.SelectionSlider(options=[(_label(v), i) for i, v in enumerate(values[n])], value=0,
-                                   description=LABELS.get(n, n), style={"description_width": "initial"},
+                                   description=_description(n), style={"description_width": "initial"},
                                    layout={"width": "420px"})
         for n in names
     ]
