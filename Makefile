@@ -1,5 +1,6 @@
 # Two commands do all the set-up:  make book   and   make test
 # (make lab opens the notebooks in JupyterLab; make bench runs the benchmarks.)
+SHELL  := bash
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -27,8 +28,13 @@ vendor: book/_vendor/static/.installed-from-lock
 # Build the HTML book into _build/html, executing every notebook (--all: a library
 # change must re-execute notebooks whose source did not change); any failing
 # cell or Sphinx warning fails the build.
+# The build's log is kept in _build/book.log; when the build fails, its
+# warnings and the tracebacks of failing notebooks are printed again at the
+# end, where a CI log that shows only its last lines still shows them.
 book: setup
-	$(BIN)/jupyter-book build . --all --builder html -W --keep-going
+	@rm -rf _build/html/reports && mkdir -p _build
+	@set -o pipefail; $(BIN)/jupyter-book build . --all --builder html -W --keep-going 2>&1 \
+	  | tee _build/book.log || { $(BIN)/python book/problems.py _build/book.log; exit 1; }
 	@echo "Open _build/html/index.html in a browser."
 
 # Every test: library, doctests, ruff, nbval over every notebook, and the

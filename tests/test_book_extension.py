@@ -59,3 +59,28 @@ def _restore_environment():
             os.environ.pop(key, None)
         else:
             os.environ[key] = value
+
+
+problems_spec = importlib.util.spec_from_file_location("problems", ROOT / "book" / "problems.py")
+problems = importlib.util.module_from_spec(problems_spec)
+problems_spec.loader.exec_module(problems)
+
+
+def test_a_failed_build_repeats_its_warnings_and_tracebacks_at_the_end(tmp_path, capsys):
+    report = tmp_path / "reports" / "page.err.log"
+    report.parent.mkdir()
+    report.write_text("\n".join(f"traceback line {i}" for i in range(100)) + "\nClaimFailed: x is 2 > 1\n")
+    log = tmp_path / "book.log"
+    log.write_text(
+        "\x1b[01mreading sources... \x1b[39;49;00m[ 50%] page\n"
+        f"/src/page.ipynb: \x1b[91mWARNING: Notebook exception traceback saved in: {report} [mystnb.exec]\x1b[39;49;00m\n"
+        "/src/other.md:3: WARNING: undefined label: 'nowhere'\n"
+        "\x1b[01mbuild finished with problems, 2 warnings.\x1b[39;49;00m\n"
+    )
+    problems.main(["problems.py", str(log)])
+    out = capsys.readouterr().out
+    assert "2 warning or error line(s)" in out
+    assert "undefined label: 'nowhere'" in out and "\x1b[" not in out
+    assert "ClaimFailed: x is 2 > 1" in out and "traceback line 99" in out
+    assert "traceback line 10\n" not in out          # only the end of a long traceback
+    assert "reading sources" not in out
