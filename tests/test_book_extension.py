@@ -73,7 +73,8 @@ def test_a_failed_build_repeats_its_warnings_and_tracebacks_at_the_end(tmp_path,
     log = tmp_path / "book.log"
     log.write_text(
         "\x1b[01mreading sources... \x1b[39;49;00m[ 50%] page\n"
-        f"/src/page.ipynb: \x1b[91mWARNING: Notebook exception traceback saved in: {report} [mystnb.exec]\x1b[39;49;00m\n"
+        "/src/page.ipynb: \x1b[91mWARNING: Notebook exception traceback saved in: "
+        f"{report} [mystnb.exec]\x1b[39;49;00m\n"
         "/src/other.md:3: WARNING: undefined label: 'nowhere'\n"
         "\x1b[01mbuild finished with problems, 2 warnings.\x1b[39;49;00m\n"
     )
