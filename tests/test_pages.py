@@ -53,6 +53,12 @@ def test_code_serves_the_reader(page):
             problems.append(f"cell {i}: {len(long)} lines over {LONGEST_LINE} characters")
         if "rl.widgets.live(" in src and "remove-cell" not in tags:
             problems.append(f"cell {i}: a live explorer left in the HTML (tag it remove-cell)")
+        if "rl.widgets.live(" in src and "skip-execution" not in tags:
+            # nbclient (the book build) answers an Output widget's output with a comm message sent
+            # on the shell channel; when that send meets the cell's execute_reply, the reply goes
+            # unnoticed until the cell timeout (120 s here): the notebook then breaks the 60 s limit.
+            # nbval still runs these cells, so they stay tested.
+            problems.append(f"cell {i}: a live explorer executed by the book build (tag it skip-execution)")
         visible = not tags & FOLDED
         if visible and len(src.splitlines()) > LONGEST_VISIBLE_CELL:
             problems.append(f"cell {i}: {len(src.splitlines())} visible lines (fold or split it)")
