@@ -179,6 +179,13 @@ SHRUNK_PICTURES = """() => Array.from(document.querySelectorAll('.widget-html im
   .filter(img => img.clientWidth < (img.closest('.widget-html') ? 0.9 : 0.65) * img.naturalWidth)
   .map(img => `${img.alt || img.src.slice(-20)}: ${img.clientWidth} of ${img.naturalWidth} px`)"""
 
+# Every picture says what it shows: a plot's alt text comes from its cell (``mystnb.image.alt``), a
+# drawing's from its figure directive, a scrubber frame's from its parameter values. Without one, docutils
+# falls back to the file name, a hash that a screen reader would read out.
+UNNAMED_PICTURES = """() => Array.from(document.images)
+  .filter(img => !img.alt.trim() || /\\.(png|svg|jpe?g|gif)$/i.test(img.alt.trim()))
+  .map(img => img.src.split('/').pop().slice(0, 40))"""
+
 LINKS = """() => Array.from(document.querySelectorAll('a[href]')).map(a => a.href)"""
 
 _TARGETS = {}
@@ -230,6 +237,7 @@ def test_page_renders_offline(page, site, path):
         shots.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(shots / (path.replace("/", "__") + ".png")), full_page=True)
     assert page.evaluate(BROKEN_IMAGES) == [], "some images did not load"
+    assert page.evaluate(UNNAMED_PICTURES) == [], "pictures without alt text (their file name stands in)"
     assert page.evaluate(SHRUNK_PICTURES) == [], "pictures shrunk so far that their labels become illegible"
     assert _broken_links(page, site) == [], "links or cross-references that do not resolve"
     assert page.escaped == [], f"requests tried to leave the machine: {page.escaped}"
