@@ -169,6 +169,23 @@ def test_section_loads_small_angle_limit():
     assert exact[0] == pytest.approx(small[0], rel=1e-4) and exact[1] == pytest.approx(small[1], rel=1e-3)
 
 
+def test_section_loads_reverse_with_the_wind():
+    # A thin symmetric section is a plate: turned end for end relative to the air (U_T, U_P -> -U_T, -U_P)
+    # it meets the same angle between chord and wind and feels the opposite force. This covers reverse flow
+    # (U_T < 0), where the trailing edge meets the air first; measuring the angle from the leading edge
+    # (theta - atan2 = theta - pi) would give a lift coefficient near -a*pi instead.
+    ut, up = np.meshgrid(np.linspace(-2.0, 2.0, 21), np.linspace(-1.5, 1.5, 13))
+    for theta in (-0.4, 0.0, 0.1, 0.3, 1.2):
+        forward = aero.section_loads(ut, up, theta, lift_slope=5.7, drag_coefficient=0.02)
+        reverse = aero.section_loads(-ut, -up, theta, lift_slope=5.7, drag_coefficient=0.02)
+        for f, r in zip(forward, reverse, strict=True):
+            np.testing.assert_allclose(r, -f, rtol=1e-12, atol=1e-12)
+    # Wind from the trailing edge of a section pitched nose up by 0.1 rad is turned upwards by it: the
+    # section is pushed down with the lift of 0.1 rad, -a*0.1 per unit dynamic pressure.
+    fz, fx = aero.section_loads(-1.0, 0.0, 0.1, lift_slope=5.7)
+    assert fz == pytest.approx(-0.57, rel=1e-12) and fx == pytest.approx(0.0, abs=1e-15)
+
+
 @pytest.mark.parametrize("mu", [0.0, 0.15, 0.35])
 def test_blade_element_thrust_matches_closed_form(mu):
     kw = dict(solidity=0.08, collective=0.14, twist=-0.14, cyclic_sin=-0.06, advance_ratio=mu, inflow=0.04)

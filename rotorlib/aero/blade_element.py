@@ -84,6 +84,15 @@ def section_loads(ut, up, pitch, *, lift_slope=2 * np.pi, drag_coefficient=0.0, 
     :math:`U^2 \approx U_T^2` gives :math:`dF_z = a(\theta U_T^2 - U_PU_T)` and
     :math:`dF_x = a(\theta U_TU_P - U_P^2) + C_dU_T^2`.
 
+    In reverse flow (:math:`U_T < 0`, the inboard retreating side in forward
+    flight) the trailing edge meets the air first. The full loads then
+    measure the angle of attack from the chord whichever edge leads:
+    :math:`\theta - \phi` is taken into :math:`[-\pi/2, \pi/2)`, so that
+    the section behaves as a thin symmetric plate, whose loads reverse with
+    the wind, :math:`dF(-U_T, -U_P) = -dF(U_T, U_P)`. The small-angle loads
+    are the book's linearization and, as in the book, carry no reverse-flow
+    correction: there :math:`\theta U_T^2` keeps its forward-flow sign.
+
     Parameters
     ----------
     ut, up : array_like
@@ -117,8 +126,9 @@ def section_loads(ut, up, pitch, *, lift_slope=2 * np.pi, drag_coefficient=0.0, 
     if small_angle:
         return a * (theta * ut * ut - up * ut), a * (theta * ut * up - up * up) + cd * ut * ut
     phi = np.arctan2(up, ut)
+    alpha = np.mod(theta - phi + np.pi / 2, np.pi) - np.pi / 2  # from the chord, whichever edge leads
     q = ut * ut + up * up
-    lift, drag = q * a * (theta - phi), q * cd
+    lift, drag = q * a * alpha, q * cd
     return lift * np.cos(phi) - drag * np.sin(phi), lift * np.sin(phi) + drag * np.cos(phi)
 
 
