@@ -13,7 +13,7 @@ LABELS_PER_BRANCH = 3
 def _frame(ax, title):
     ax.axhline(0.0, color="0.6", lw=0.6)
     ax.axvline(0.0, color="0.6", lw=0.6)
-    ax.set_xlabel("Re λ (damping rate)")
+    ax.set_xlabel("Re λ (growth rate)")
     ax.set_ylabel("Im λ (frequency)")
     ax.set_title(title)
     return ax
@@ -68,7 +68,7 @@ def root_locus_plot(result, *, ax=None):
         ax.plot(branch.real[0], branch.imag[0], "o", color=line.get_color(), ms=4)
         ax.plot(branch.real[-1], branch.imag[-1], "x", color=line.get_color(), ms=6)
         for k in marks:
-            ax.annotate(f"{p[k]:.3g}", (branch.real[k], branch.imag[k]), fontsize="small",
+            ax.annotate(f"{p[k]:.3g}".replace("-", "−"), (branch.real[k], branch.imag[k]), fontsize="small",
                         textcoords="offset points", xytext=(3, 3))
     return _frame(ax, "root locus (o first, x last parameter value)")
 
