@@ -49,6 +49,11 @@ _LOAD_LABELS = {"shear": "root vertical shear S / m₀Ω²R²", "moment": "root 
                 "pitch_moment": "hub pitch moment M_y / m₀Ω²R³"}
 
 
+def _signed(value):
+    """``value`` to 3 significant digits, with a true minus sign (U+2212) rather than a hyphen."""
+    return f"{value:.3g}".replace("-", "\N{MINUS SIGN}")
+
+
 def rotor_loads(loads, *, ax=None, n_harmonics=12):
     """Plot loads over one revolution (left, each quantity's variation about its mean) and the bar chart of their
     harmonic amplitudes (right, log scale; multiples of the blade number marked).
@@ -78,7 +83,7 @@ def rotor_loads(loads, *, ax=None, n_harmonics=12):
     for j, name in enumerate(loads.names):
         values = loads.values[:, j]
         line, = left.plot(np.degrees(loads.psi), values - values.mean(), lw=1.4,
-                          label=f"{_LOAD_LABELS.get(name, name)} (mean {values.mean():.3g})")
+                          label=f"{_LOAD_LABELS.get(name, name)} (mean {_signed(values.mean())})")
         amp = np.maximum(np.abs(loads.harmonics[: n_h + 1, j]), 1e-20)
         right.bar(k + (j - (len(loads.names) - 1) / 2) * width, amp, width=width, color=line.get_color(),
                   label=name.replace("_", " "))
@@ -98,5 +103,6 @@ def rotor_loads(loads, *, ax=None, n_harmonics=12):
     right.set_ylabel("amplitude")
     right.set_title("harmonic content" + (f" (grey: multiples of {loads.n_blades}/rev)"
                                           if loads.n_blades > 1 else ""))
-    right.legend(fontsize="small")
+    # an opaque box: the grey lines at multiples of the blade number must not run through the text
+    right.legend(fontsize="small", frameon=True, facecolor="white", edgecolor="none", framealpha=1.0)
     return left, right
