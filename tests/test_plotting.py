@@ -63,6 +63,18 @@ def test_frequency_response_two_panels_need_a_pair():
         fr.plot(ax=pair, phase="no")
 
 
+def test_frequency_response_tells_more_curves_than_colours_apart():
+    # page 02 draws 8 damping ratios with a 7-colour palette: ζ = 0 and ζ = 1 must not look alike
+    zetas = [0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5]
+    fr = rl.vibration.frequency_response(np.linspace(0, 2, 5), damping_ratio=zetas)
+    ax_d, ax_p = fr.plot(ax=Figure().subplots(2, 1))
+    for ax in (ax_d, ax_p):
+        looks = [(line.get_color(), line.get_linestyle()) for line in ax.get_lines()]
+        assert len(looks) == len(zetas) and len(set(looks)) == len(zetas)
+    assert [(a.get_color(), a.get_linestyle()) for a in ax_d.get_lines()] == [
+        (p.get_color(), p.get_linestyle()) for p in ax_p.get_lines()]   # each phase curve matches its D curve
+
+
 def test_named_refusals():
     fig = Figure()
     with pytest.raises(TypeError, match="ax must be a matplotlib Axes"):

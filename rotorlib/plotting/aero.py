@@ -65,7 +65,7 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     ax.set_theta_zero_location("S")
     ax.set_theta_direction(1)
     filled = ax.contourf(pp, rr, values, levels=levels, cmap="viridis")
-    ax.figure.colorbar(filled, ax=ax, pad=0.1, label=label)
+    ax.figure.colorbar(filled, ax=ax, pad=0.2, label=label)  # room for the "90° adv." tick label
     ax.set_yticklabels([])
     ax.set_xticks(np.radians([0, 90, 180, 270]), ["ψ = 0°\ndownstream", "90°\nadv.", "180°", "270°\nret."])
     if title:

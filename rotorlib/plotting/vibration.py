@@ -4,9 +4,11 @@ import numpy as np
 
 from .. import _validation as _v
 from .._validation import _describe
-from ._base import _axes, _data, _finish_shapes, _instance, _text
+from ._base import PALETTE, _axes, _data, _finish_shapes, _instance, _text
 
 __all__ = ["beam_modes", "frequency_response", "mode_components", "time_response"]
+
+LINE_STYLES = ("-", "--", ":", "-.")  # one per round of the palette's colours
 
 #: More curves than this in one mode-shape plot cannot be told apart.
 MAX_CURVES = 50
@@ -97,10 +99,12 @@ def frequency_response(result, *, ax=None, phase=True):
     phase = _v.boolean(phase, "phase")
     ax_d, ax_p = _pair_of_axes(ax) if phase else (_axes(ax), None)
     beta = result.frequency_ratio
-    for zeta, d, phi in zip(result.damping_ratio, result.amplification, result.phase, strict=False):
-        (line,) = ax_d.plot(beta, d, label=f"ζ = {zeta:g}")
+    for k, (zeta, d, phi) in enumerate(zip(result.damping_ratio, result.amplification, result.phase, strict=False)):
+        # past the palette's colours the cycle starts again, so the line style tells the curves apart
+        style = LINE_STYLES[(k // len(PALETTE)) % len(LINE_STYLES)]
+        (line,) = ax_d.plot(beta, d, style, label=f"ζ = {zeta:g}")
         if ax_p is not None:
-            ax_p.plot(beta, np.degrees(phi), color=line.get_color())
+            ax_p.plot(beta, np.degrees(phi), style, color=line.get_color())
     finite = result.amplification[np.isfinite(result.amplification)]
     ax_d.set_ylim(0.0, min(float(finite.max()) * 1.05, 6.0) if finite.size else 6.0)
     ax_d.set_ylabel("amplification factor D")
