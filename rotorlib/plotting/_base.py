@@ -89,6 +89,11 @@ def _data(value, name, *, ndim=1, like=None, finite=True):
     return array
 
 
+def _signed(value):
+    """``value`` to 3 significant digits, with a true minus sign (U+2212) rather than a hyphen."""
+    return f"{value:.3g}".replace("-", "\N{MINUS SIGN}")
+
+
 def _text(value, name):
     """A title or label: a str (or None for none)."""
     if value is not None and not isinstance(value, str):

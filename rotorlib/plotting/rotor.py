@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._base import _axes, _instance
+from ._base import _axes, _instance, _signed
 
 __all__ = ["rotor_loads", "tip_response"]
 
@@ -47,11 +47,6 @@ def tip_response(result, *, ax=None, label=None):
 _LOAD_LABELS = {"shear": "root vertical shear S / m₀Ω²R²", "moment": "root flap moment M / m₀Ω²R³",
                 "vertical_force": "hub vertical force F_z / m₀Ω²R²", "roll_moment": "hub roll moment M_x / m₀Ω²R³",
                 "pitch_moment": "hub pitch moment M_y / m₀Ω²R³"}
-
-
-def _signed(value):
-    """``value`` to 3 significant digits, with a true minus sign (U+2212) rather than a hyphen."""
-    return f"{value:.3g}".replace("-", "\N{MINUS SIGN}")
 
 
 def rotor_loads(loads, *, ax=None, n_harmonics=12):

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._base import _axes, _instance
+from ._base import _axes, _instance, _signed
 
 __all__ = ["eigenvalue_plane", "floquet_multipliers", "floquet_sweep", "root_locus_plot"]
 
@@ -68,7 +68,7 @@ def root_locus_plot(result, *, ax=None):
         ax.plot(branch.real[0], branch.imag[0], "o", color=line.get_color(), ms=4)
         ax.plot(branch.real[-1], branch.imag[-1], "x", color=line.get_color(), ms=6)
         for k in marks:
-            ax.annotate(f"{p[k]:.3g}".replace("-", "−"), (branch.real[k], branch.imag[k]), fontsize="small",
+            ax.annotate(_signed(p[k]), (branch.real[k], branch.imag[k]), fontsize="small",
                         textcoords="offset points", xytext=(3, 3))
     return _frame(ax, "root locus (o first, x last parameter value)")
 
