@@ -285,8 +285,9 @@ def test_validation_report_lists_every_page_with_claims(page, site):
 
 
 def test_api_reference_documents_every_public_name():
-    """Every public callable of rotorlib has an entry (an anchor) in the built API reference."""
+    """Every public callable and constant of rotorlib has an entry (an anchor) in the built API reference."""
     import importlib
+    import inspect
     import pkgutil
     import sys
 
@@ -303,11 +304,16 @@ def test_api_reference_documents_every_public_name():
     for html in (HTML / "book" / "api").glob("*.html"):
         ids |= set(re.findall(r'\bid="(rotorlib\.[^"]+)"', html.read_text()))
     aliases = {}  # where each public object is exported: its names in every __all__
+    constants = {}  # public names bound to data (a tuple, a dict, a number), not to a callable or module
     for info in pkgutil.walk_packages(rotorlib.__path__, "rotorlib."):
         module_name = info.name
         module = importlib.import_module(module_name)
         for attr in getattr(module, "__all__", ()):
-            aliases.setdefault(id(getattr(module, attr)), set()).add(f"{module_name}.{attr}")
+            obj = getattr(module, attr)
+            aliases.setdefault(id(obj), set()).add(f"{module_name}.{attr}")
+            public = not any(part.startswith("_") for part in module_name.split("."))
+            if public and not callable(obj) and not inspect.ismodule(obj):
+                constants[f"{module_name}.{attr}"] = obj
     callables = registry.public_callables()
     missing = []
     for name, obj in callables.items():
@@ -315,6 +321,13 @@ def test_api_reference_documents_every_public_name():
         names = aliases.get(id(obj), set()) | {name}
         if owner in callables:  # a method: documented under any exported name of its class
             names |= {f"{n}.{attr}" for n in aliases.get(id(callables[owner]), set())}
+        if not names & ids:
+            missing.append(name)
+    for name, obj in constants.items():
+        # a re-exported constant is documented where it is defined (autodoc reads its #: comment there);
+        # aliases must share the name too, since equal small numbers are one object
+        attr = name.rpartition(".")[2]
+        names = {n for n in aliases.get(id(obj), set()) if n.rpartition(".")[2] == attr} | {name}
         if not names & ids:
             missing.append(name)
     assert missing == [], f"public names without an API entry: {missing}"

@@ -44,11 +44,11 @@ from .. import _validation as _v
 
 __all__ = ["MAX_SERIES_MODES", "MAX_SERIES_SPEED", "frobenius_frequencies"]
 
-#: Most roots one call returns, and the largest effective speed λ√(ē + 1/2) accepted. Inside these the
-#: series needs at most ~500 terms and loses at most ~60 digits to cancellation (measured), which the
-#: working precision makes up; outside, the cost grows without bound (a root search that used to run
-#: out of memory).
+#: Most roots one call returns. Inside this and :data:`MAX_SERIES_SPEED` the series needs at most ~500
+#: terms and loses at most ~60 digits to cancellation (measured), which the working precision makes up;
+#: outside, the cost grows without bound (a root search that used to run out of memory).
 MAX_SERIES_MODES = 20
+#: The largest effective speed λ√(ē + 1/2) accepted, the bound that goes with :data:`MAX_SERIES_MODES`.
 MAX_SERIES_SPEED = 100.0
 _SCAN_STEP = 0.25       # in sqrt(ω̄); the closest roots of the accepted range lie 2.19 apart
 _SCAN_LIMIT = 120.0     # sqrt(ω̄) beyond every root of the accepted range (mode 20 at λ = 100: ~70)
