@@ -12,9 +12,18 @@ import pytest
 import rotorlib as rl
 
 ROOT = Path(__file__).resolve().parents[1]
-spec = importlib.util.spec_from_file_location("companion", ROOT / "book" / "_ext" / "companion.py")
-companion = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(companion)
+
+
+def _load(name, path):
+    """A module of the book's tooling, loaded from its file (book/ is not a package)."""
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+companion = _load("companion", ROOT / "book" / "_ext" / "companion.py")
+problems = _load("problems", ROOT / "book" / "problems.py")
 
 
 def test_the_report_is_read_after_every_other_page():
@@ -59,11 +68,6 @@ def _restore_environment():
             os.environ.pop(key, None)
         else:
             os.environ[key] = value
-
-
-problems_spec = importlib.util.spec_from_file_location("problems", ROOT / "book" / "problems.py")
-problems = importlib.util.module_from_spec(problems_spec)
-problems_spec.loader.exec_module(problems)
 
 
 def test_a_failed_build_repeats_its_warnings_and_tracebacks_at_the_end(tmp_path, capsys):

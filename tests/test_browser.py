@@ -308,10 +308,10 @@ def test_api_reference_documents_every_public_name():
     for info in pkgutil.walk_packages(rotorlib.__path__, "rotorlib."):
         module_name = info.name
         module = importlib.import_module(module_name)
+        public = not any(part.startswith("_") for part in module_name.split("."))
         for attr in getattr(module, "__all__", ()):
             obj = getattr(module, attr)
             aliases.setdefault(id(obj), set()).add(f"{module_name}.{attr}")
-            public = not any(part.startswith("_") for part in module_name.split("."))
             if public and not callable(obj) and not inspect.ismodule(obj):
                 constants[f"{module_name}.{attr}"] = obj
     callables = registry.public_callables()
