@@ -105,9 +105,10 @@ def nonnegative(value, name):
 
 
 def _scalar_or_array(value, name):
-    if np.ndim(value) == 0 and not isinstance(value, (str, bytes)) and value is not None:
-        return finite_scalar(value, name)
-    return as_float_array(value, name)
+    """A finite float for a scalar, a finite float array otherwise (converted once, by :func:`as_float_array`,
+    so that a ragged list or a string is refused by name before anything asks for its shape)."""
+    array = as_float_array(value, name)
+    return float(array) if array.ndim == 0 else array
 
 
 def broadcast_shape(**arrays):

@@ -250,6 +250,10 @@ class FlappingBlade:
             raise ValueError(f"classical_coefficients needs flap_frequency = 1, got {self.flap_frequency!r}; "
                              "use harmonic_balance(1) for the same truncation with a flap spring")
         g, mu = self.lock_number, self.advance_ratio
+        if mu > _v.MAX_ADVANCE_RATIO:
+            raise ValueError(f"classical_coefficients is a first-harmonic, small-μ theory (it divides by 1 − μ²/2, "
+                             f"zero at μ = √2), valid up to advance_ratio = {_v.MAX_ADVANCE_RATIO:g}; got "
+                             f"advance_ratio = {mu:g}: use harmonic_balance() (any μ) for this blade")
         lam, gx, gy = self._inflow_parts()
         t0, tw, t1c, t1s = self.collective, self.twist, self.cyclic_cos, self.cyclic_sin
         beta0 = g * (t0 * (1 + mu * mu) / 8 + tw * (1 / 10 + mu * mu / 12) + mu * t1s / 6 - lam / 6

@@ -20,12 +20,14 @@ azimuth; every later evaluation is checked for shape and finiteness too.
 Ganguli & Panchore (2016), Eqs. (2.60)-(2.61), (3.2)-(3.3), (4.29)-(4.33).
 """
 
+import inspect
 import warnings
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import ClassVar, NamedTuple
 
 import numpy as np
 import scipy.linalg as sla
+import scipy.optimize
 
 from . import _validation as _v
 
@@ -35,6 +37,32 @@ __all__ = ["Coefficients", "HarmonicResponse", "PeriodicSystem", "harmonic_balan
 MAX_HARMONICS = 200
 #: Most unknowns (degrees of freedom × (2N + 1)) of one harmonic-balance solve (a dense matrix of 64 MB).
 MAX_UNKNOWNS = 3000
+#: Most degrees of freedom of a system.
+MAX_DOF = 10_000
+#: Coefficients must repeat with the period to this relative tolerance: at 32 sampled azimuths ψ,
+#: ``|f(ψ + T) − f(ψ)| ≤ PERIODICITY_RTOL · max|f|``. Round-off in a trigonometric coefficient at ψ + T is ~1e-15;
+#: a slow drift such as 1 + 0.05ψ, or a 2π-periodic term declared with T = π, differs at order one.
+PERIODICITY_RTOL = 1e-8
+#: M is refused as singular where its smallest singular value is below this share of its largest (a condition
+#: number above 1e12: M⁻¹K and M⁻¹C would keep fewer than four significant digits).
+MASS_RCOND = 1e-12
+_NAMES = ("mass", "damping", "stiffness", "forcing")
+# Fractions of the period where the coefficients are checked: a golden-ratio sequence (never all on the zeros of
+# a harmonic) and 0.
+_CHECK_AZIMUTHS = np.mod(0.6180339887498949 * np.arange(32), 1.0)
+
+
+def _one_argument(func, name):
+    """Refuse a callable that cannot be called as ``func(psi)`` (when its signature can be read)."""
+    try:
+        signature = inspect.signature(func)
+    except (TypeError, ValueError):     # builtins and ufuncs without a readable signature: called as they are
+        return
+    try:
+        signature.bind(0.0)
+    except TypeError:
+        raise TypeError(f"{name} must be a callable of one argument psi, got {_v._describe(func)} with signature "
+                        f"{signature}") from None
 
 
 class Coefficients(NamedTuple):
@@ -83,15 +111,24 @@ class PeriodicSystem:
 
     #: One call for many azimuths (set by :meth:`from_function` with ``vectorized=True``).
     _batch = None
+    #: How errors name each coefficient: by its argument, or as a part of ``from_function``'s ``coefficients``.
+    _labels: ClassVar[dict] = {name: f"{name}(psi)" for name in _NAMES}
+    #: Prefix of errors raised once the system is built (a consumer's evaluation): they name ``system``.
+    _owner = ""
 
     def __init__(self, mass, damping, stiffness, forcing=None, *, period=2 * np.pi):
+        self._setup({"mass": mass, "damping": damping, "stiffness": stiffness, "forcing": forcing}, period)
+
+    def _setup(self, raw, period, *, check=True):
         self._period = _v.bounded(period, "period", 1e-9, 1e9)
-        probe = 0.0
-        raw = {"mass": mass, "damping": damping, "stiffness": stiffness}
-        first = {name: self._probe(value, name, probe) for name, value in raw.items()}
-        shapes = {name: np.shape(v) for name, v in first.items()}
+        for name, value in raw.items():
+            if callable(value):
+                _one_argument(value, name)
+        present = {name: value for name, value in raw.items() if value is not None or name != "forcing"}
+        first = {name: self._probe(value, name, 0.0) for name, value in present.items()}
         n = None
-        for name, value in first.items():
+        for name in ("mass", "damping", "stiffness"):
+            value = first[name]
             if np.ndim(value) not in (0, 2) or (np.ndim(value) == 2 and value.shape[0] != value.shape[1]):
                 raise ValueError(f"{name} must be a number or a square matrix, got {_describe_shape(value)}")
             size = 1 if np.ndim(value) == 0 else value.shape[0]
@@ -99,49 +136,99 @@ class PeriodicSystem:
                 raise ValueError(f"{name} must not be empty")
             n = size if n is None else n
             if size != n:
-                listed = ", ".join(f"{k} {_describe_shape(first[k])}" for k in first)
+                listed = ", ".join(f"{k} {_describe_shape(first[k])}" for k in ("mass", "damping", "stiffness"))
                 raise ValueError(f"mass, damping and stiffness must have the same size: {listed}")
         self._n = n
-        limit = 10_000
-        if n > limit:
-            raise ValueError(f"the system must have at most {limit} degrees of freedom, got {n} (from {shapes})")
-        if forcing is not None:
-            f0 = self._probe(forcing, "forcing", probe)
+        if n > MAX_DOF:
+            raise ValueError(f"the system must have at most {MAX_DOF} degrees of freedom, got {n} (mass "
+                             f"{_describe_shape(first['mass'])})")
+        if "forcing" in first:
+            f0 = first["forcing"]
             if not (np.ndim(f0) == 0 and n == 1) and np.shape(f0) != (n,):
                 raise ValueError(f"forcing must be {'a number or ' if n == 1 else ''}a vector of length {n} "
                                  f"(the size of mass), got {_describe_shape(f0)}")
-        stored = {name: value if callable(value) else first[name] for name, value in raw.items()}
-        if forcing is not None and not callable(forcing):
-            forcing = self._probe(forcing, "forcing", probe)
-        self._coefficients = {**stored, "forcing": forcing}
+        self._coefficients = {name: value if callable(value) or value is None else first[name]
+                              for name, value in raw.items()}
         self._shapes = {name: np.shape(v) for name, v in first.items()}
-        if forcing is not None:
-            self._shapes["forcing"] = np.shape(f0)
-        m0 = self._matrix("mass", probe)
-        self._mass_scale = float(np.max(np.abs(np.linalg.svd(m0, compute_uv=False)))) if np.isfinite(m0).all() else 0.0
-        try:
-            condition = np.linalg.cond(m0)
-        except np.linalg.LinAlgError:
-            condition = np.inf
-        if not np.isfinite(condition) or condition > 1e14:
-            raise ValueError(f"mass must be nonsingular (condition number {condition:.3g} at psi = 0)")
+        m0 = self._matrix("mass", 0.0)
+        self._mass_scale = float(np.linalg.svd(m0, compute_uv=False)[0])
+        sv = np.linalg.svd(m0, compute_uv=False)
+        if not sv[-1] > MASS_RCOND * sv[0]:
+            raise ValueError(f"mass must be nonsingular: at psi = 0 its smallest singular value is {sv[-1]:.3g}, "
+                             f"{sv[-1] / sv[0] if sv[0] else 0.0:.3g} of its largest (a condition number above "
+                             f"{1 / MASS_RCOND:.0e} is refused)")
+        if check:
+            self._check_over_period()
+        self._owner = "the system's "
 
     # ---- construction helpers ---------------------------------------------------------------------------
-    @staticmethod
-    def _returned(out, name, psi):
+    def _check_over_period(self):
+        """What every consumer relies on, checked once over the whole period: periodic coefficients and a mass
+        that stays nonsingular (samples, then a local search for the smallest singular value of M)."""
+        period = self._period
+        base = period * _CHECK_AZIMUTHS
+        here, there = self.at(base), self.at(base + period)
+        for name, a, b in zip(_NAMES, here, there, strict=True):
+            if not callable(self._coefficients[name]):
+                continue
+            scale = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))))
+            gap = np.abs(b - a).reshape(base.size, -1).max(axis=1)
+            worst = int(np.argmax(gap))
+            if gap[worst] > PERIODICITY_RTOL * scale:
+                raise ValueError(
+                    f"{self._labels[name]} is not periodic with period = {period:g}: its values at psi = "
+                    f"{base[worst]:.6g} and psi + period differ by {gap[worst]:.3g}, {gap[worst] / scale:.2g} of its "
+                    f"largest entry (at most {PERIODICITY_RTOL:g} is accepted); give the period of the coefficients "
+                    "(2π for a rotor's once-per-revolution terms)")
+        if callable(self._coefficients["mass"]):
+            self._check_mass(base, here.mass)
+
+    def _check_mass(self, base, masses):
+        """Refuse a mass that is singular somewhere in the period, not only at the points a consumer uses."""
+        if _constant(masses):
+            return
+        order = np.argsort(base)
+        psi, stack = base[order], masses[order]
+        sv = np.linalg.svd(stack, compute_uv=False)
+        scale = float(np.max(sv[:, 0]))
+        ratio = sv[:, -1] / scale
+        sign = np.linalg.slogdet(stack)[0]
+        flips = np.flatnonzero(sign[1:] * sign[:-1] < 0)
+        candidates = []
+        if flips.size:      # det M changes sign between two samples: M is singular between them (continuity)
+            k = int(flips[0])
+            candidates.append((0.0, 0.5 * (psi[k] + psi[k + 1])))
+        for k in np.argsort(ratio)[:2]:     # the two smallest samples, refined by a bounded scalar search
+            low, high = psi[max(k - 1, 0)], psi[min(k + 1, psi.size - 1)]
+            found = scipy.optimize.minimize_scalar(
+                lambda p: np.linalg.svd(self._matrix("mass", float(p)), compute_uv=False)[-1] / scale,
+                bounds=(low, high), method="bounded", options={"xatol": 1e-12 * self._period})
+            candidates.append((float(found.fun), float(found.x)))
+        value, where = min(candidates)
+        if not value > MASS_RCOND:
+            raise ValueError(f"{self._labels['mass']} must be nonsingular at every psi of the period: near psi = "
+                             f"{where:.6g} its smallest singular value falls to {value:.2g} of the largest over the "
+                             f"period (a condition number above {1 / MASS_RCOND:.0e} is refused): the equation has no "
+                             "unique acceleration there")
+
+    def _returned(self, out, name, psi):
         """A callback's output as a real float array: numbers only (no str, bool or None), all finite."""
-        array = np.asarray(out) if out is not None else None
+        label = self._owner + self._labels[name]
+        try:
+            array = np.asarray(out) if out is not None else None
+        except ValueError:          # a ragged nested list
+            array = None
         if array is None or array.dtype.kind not in "iuf":
-            raise TypeError(f"{name}(psi) must return real numbers, got {_v._describe(out)} at psi = {psi}")
+            raise TypeError(f"{label} must return real numbers (a number, a square array, or a vector for "
+                            f"forcing), got {_v._describe(out)} at psi = {psi}")
         array = array.astype(float)
         if not np.isfinite(array).all():
-            raise ValueError(f"{name}(psi) returned a value that is not finite at psi = {psi}")
+            raise ValueError(f"{label} returned a value that is not finite at psi = {psi}")
         return array
 
-    @classmethod
-    def _probe(cls, value, name, psi):
+    def _probe(self, value, name, psi):
         if callable(value):
-            return cls._returned(value(psi), name, psi)
+            return self._returned(value(psi), name, psi)
         if isinstance(value, (str, bytes, bool)) or value is None:
             raise TypeError(f"{name} must be a number, an array or a callable of psi, got {value!r:.60}")
         return np.array(_v.as_float_array(value, name))   # a copy: later changes to the caller's array do not leak
@@ -156,8 +243,8 @@ class PeriodicSystem:
             return value.reshape(size)
         array = self._returned(value(psi), name, psi)
         if array.shape != self._shapes[name]:
-            raise ValueError(f"{name}(psi) must return the shape it returned at psi = 0, {self._shapes[name]}; got "
-                             f"{_describe_shape(array)} at psi = {psi}")
+            raise ValueError(f"{self._owner}{self._labels[name]} must return the shape it returned at psi = 0, "
+                             f"{self._shapes[name]}; got {_describe_shape(array)} at psi = {psi}")
         return array.reshape(size)
 
     def _matrix(self, name, psi):
@@ -190,6 +277,7 @@ class PeriodicSystem:
         if not callable(coefficients):
             raise TypeError(f"coefficients must be callable as coefficients(psi) -> (M, C, K, F), "
                             f"got {_v._describe(coefficients)}")
+        _one_argument(coefficients, "coefficients")
         vectorized = _v.boolean(vectorized, "vectorized")
         memo = {}
 
@@ -203,7 +291,7 @@ class PeriodicSystem:
             if not vectorized:
                 return four(coefficients(psi), psi)
             out = four(coefficients(np.array([psi])), psi)
-            for name, v in zip(("mass", "damping", "stiffness", "forcing"), out, strict=True):
+            for name, v in zip(_NAMES, out, strict=True):
                 if np.ndim(v) > 0 and np.shape(v)[0] != 1:
                     raise ValueError(f"with vectorized=True, coefficients(psi) must return {name} as a number or "
                                      f"an array whose first axis runs over the azimuths (1 of them here), got "
@@ -220,9 +308,11 @@ class PeriodicSystem:
                 return memo[key][k]
             return value
 
-        system = cls(part(0), part(1), part(2), part(3), period=period)
+        system = cls.__new__(cls)
+        system._labels = {name: f"coefficients(psi)[{k}] ({name})" for k, name in enumerate(_NAMES)}
         if vectorized:
             system._batch = lambda points: four(coefficients(points), f"{points[0]:g} ... {points[-1]:g}")
+        system._setup(dict(zip(_NAMES, (part(k) for k in range(4)), strict=True)), period)
         return system
 
     def _batched(self, points):
@@ -230,14 +320,14 @@ class PeriodicSystem:
         out = self._batch(points)
         n, m = self._n, points.size
         arrays = []
-        for name, value, tail in zip(("mass", "damping", "stiffness", "forcing"), out,
+        for name, value, tail in zip(_NAMES, out,
                                      ((n, n), (n, n), (n, n), (n,)), strict=True):
             raw = np.asarray(value) if value is not None else None
             if raw is not None and raw.dtype.kind in "iuf" and raw.ndim >= 1 and raw.shape[0] == m:
                 finite = np.isfinite(raw.reshape(m, -1)).all(axis=1)
                 if not finite.all():
-                    raise ValueError(f"{name}(psi) returned a value that is not finite at psi = "
-                                     f"{points[np.flatnonzero(~finite)[0]]:g}")
+                    raise ValueError(f"{self._owner}{self._labels[name]} returned a value that is not finite at "
+                                     f"psi = {points[np.flatnonzero(~finite)[0]]:g}")
             array = self._returned(value, name, f"{points[0]:g} ... {points[-1]:g}")
             if array.ndim == 0:
                 array = np.broadcast_to(array, (m, *tail))
@@ -286,7 +376,7 @@ class PeriodicSystem:
         if points.size > 1_000_000:
             raise ValueError(f"psi must have at most 1000000 azimuths, got {points.size}")
         n = self._n
-        names = ("mass", "damping", "stiffness", "forcing")
+        names = _NAMES
         if self._batch is not None and points.size > 1:
             out = self._batched(points)
             if self._coefficients["forcing"] is None:
@@ -309,8 +399,9 @@ class PeriodicSystem:
             sv = np.broadcast_to(sv, (points.size, sv.shape[1]))
             if np.any(bad):
                 where = points[bad][0]
-                raise ValueError(f"mass must be nonsingular at every psi; at psi = {where:g} its smallest singular "
-                                 f"value is {sv[bad][0, -1]:.3g} (largest at psi = 0: {self._mass_scale:.3g})")
+                raise ValueError(f"{self._owner}{self._labels['mass']} must be nonsingular at every psi; at psi = "
+                                 f"{where:g} its smallest singular value is {sv[bad][0, -1]:.3g} (largest at psi = 0: "
+                                 f"{self._mass_scale:.3g})")
         if psi_array.ndim == 0:
             out = [a[0] for a in out]
         return Coefficients(*out)
@@ -350,9 +441,9 @@ class PeriodicSystem:
         -------
         PeriodicSystem
         """
-        c = self._coefficients
-        system = PeriodicSystem(c["mass"], c["damping"], c["stiffness"], None, period=self._period)
-        system._batch = self._batch
+        system = PeriodicSystem.__new__(PeriodicSystem)
+        system._labels, system._batch = self._labels, self._batch
+        system._setup({**self._coefficients, "forcing": None}, self._period, check=False)   # checked already
         return system
 
     def __repr__(self):

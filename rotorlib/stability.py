@@ -18,6 +18,7 @@ import scipy.integrate
 import scipy.optimize
 
 from . import _validation as _v
+from .periodic import PERIODICITY_RTOL, PeriodicSystem
 from .results import EigenStability, FloquetResult, RootLocus, StabilityOnset
 
 __all__ = ["eigen_stability", "floquet", "instability_onset", "root_locus", "state_matrix"]
@@ -213,8 +214,6 @@ def root_locus(build, parameter_values):
 
 
 def _resolve(system, period):
-    from .periodic import PeriodicSystem
-
     if isinstance(system, PeriodicSystem):
         if period is not None:
             period = _v.positive(_v.finite_scalar(period, "period"), "period")
@@ -226,7 +225,24 @@ def _resolve(system, period):
                         f"got {_v._describe(system)}")
     if period is None:
         raise ValueError("period must be given when system is a callable psi -> A(psi)")
-    return system, _v.bounded(period, "period", 1e-9, 1e9), False
+    period = _v.bounded(period, "period", 1e-9, 1e9)
+    _check_periodic(system, period)
+    return system, period, False
+
+
+def _check_periodic(func, period):
+    """Refuse a callable A(ψ) that does not repeat with ``period`` (as :class:`~rotorlib.periodic.PeriodicSystem`
+    does for its coefficients, to the same relative tolerance, on fewer samples: a callable is called per point)."""
+    base = period * np.mod(0.6180339887498949 * np.arange(8), 1.0)
+    here = np.array([_call_matrix(func, float(p), "system", "psi") for p in base])
+    there = [_call_matrix(func, float(p + period), "system", "psi", here.shape[1:]) for p in base]
+    gap = np.abs(np.array(there) - here).reshape(base.size, -1).max(axis=1)
+    scale = float(np.max(np.abs(here)))
+    worst = int(np.argmax(gap))
+    if gap[worst] > PERIODICITY_RTOL * scale:
+        raise ValueError(f"system(psi) is not periodic with period = {period:g}: A at psi = {base[worst]:.6g} and at "
+                         f"psi + period differ by {gap[worst]:.3g}, {gap[worst] / scale:.2g} of its largest entry (at "
+                         f"most {PERIODICITY_RTOL:g} is accepted)")
 
 
 def _evaluate(func, points, vectorised, n):
@@ -474,7 +490,11 @@ def _largest_modulus(analyse, p):
     if not isinstance(result, FloquetResult):
         raise TypeError(f"analyse(p) must return a FloquetResult (from floquet), got {_v._describe(result)} "
                         f"at p = {p:g}")
-    return float(np.max(np.abs(result.multipliers))), result
+    moduli = np.abs(np.asarray(result.multipliers))
+    if moduli.size == 0 or not np.all(np.isfinite(moduli)):
+        raise ValueError(f"analyse(p) returned multipliers that are not all finite at p = {p:g} "
+                         f"({_v._describe(result.multipliers)}): stability cannot be read from them")
+    return float(np.max(moduli)), result
 
 
 def instability_onset(analyse, start, stop, *, step=None, xtol=1e-10):

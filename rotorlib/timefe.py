@@ -56,6 +56,7 @@ from scipy.special import roots_jacobi
 from . import _validation as _v
 from .periodic import PeriodicSystem, _reciprocal
 from .results import TimeResponse
+from .stability import MAX_STATES, floquet
 
 __all__ = ["MAX_ELEMENTS", "MAX_NODES", "NODE_PLACEMENTS", "ResolutionWarning", "element_nodes",
            "initial_value_response", "periodic_response", "shape_functions"]
@@ -258,8 +259,7 @@ def _element_matrices(system, edges, element):
     eye = np.eye(n)
     big[:, :, n:, :, :n] = -np.einsum("ij,rc->irjc", ndn, eye)[None]
     big[:, :, n:, :, n:] = np.einsum("eij,rc->eirjc", nn.sum(axis=1), eye)
-    _check_resolution(system, psi.ravel(), h, p)
-    return big, _element_loads(element, wq, forcing)
+    return big, _element_loads(element, wq, forcing), _resolution(system, psi.ravel(), h, p)
 
 
 def _quadrature_times(edges, element):
@@ -285,18 +285,41 @@ class ResolutionWarning(RuntimeWarning):
 #: q'' + q = 0 marched over 20 elements: 6 nodes give errors 1e-2, 0.9 at h|s| = 0.5 d, 1.0 d; 17 nodes 9e-8, 5e-3,
 #: and order one at 1.5 d.
 RESOLUTION = 1.0
+#: Beyond h |s| = RESOLUTION_LIMIT * d a periodic answer that also moves on a finer mesh is refused (order-one error
+#: measured at 1.5 d with 17 nodes).
+RESOLUTION_LIMIT = 1.5
+#: A march (initial-value response) is refused when the error its elements make on the system's fastest free motion,
+#: accumulated over the elements, exceeds MARCH_REFUSE of that motion's size (order one), and warned about beyond
+#: MARCH_WARN. The per-element error is measured, not modelled: see :func:`_element_error`.
+MARCH_REFUSE, MARCH_WARN = 0.5, 1e-3
+#: A periodic problem whose homogeneous system has a Floquet multiplier within this distance of 1 has no unique
+#: periodic solution (resonance, or a free rigid mode): its response would be amplified ~1/|1 - Λ| > 1e8, far
+#: beyond what the discretization can vouch for. The multipliers (sixth-order Magnus, Φ to 1e-12) are computed
+#: only when the scaled time-element matrix is suspicious (reciprocal condition below RCOND_SUSPECT: healthy
+#: meshes measure 1e-6 to 1e-1, an undamped resonance on a coarse mesh 1e-5 to 1e-7).
+RESONANCE_TOLERANCE = 1e-8
+RCOND_SUSPECT = 1e-3
+#: Where the free-motion rule flags a periodic response, the answer is compared with one on twice the elements: a
+#: change beyond PERIODIC_REFUSE of the response is refused when h|s| also exceeds RESOLUTION_LIMIT x degree (the
+#: elements follow neither the motion nor the answer), and a change beyond PERIODIC_WARN is warned about.
+PERIODIC_REFUSE, PERIODIC_WARN = 0.5, 1e-6
 
 
-def _check_resolution(system, psi, h, p):
-    """Warn when h ``|s|`` exceeds RESOLUTION * (p - 1) for an eigenvalue s of the state matrix at some point."""
+def _resolution(system, psi, h, p):
+    """(h |s| / degree, elements needed for h |s| <= RESOLUTION * degree), s the fastest eigenvalue of the state
+    matrix on a subsample of the quadrature times ``psi``."""
     sample = psi[:: max(1, psi.size // 64)]                   # a subsample of the quadrature points is enough
     fastest = float(np.max(np.abs(np.linalg.eigvals(system.state_matrix(sample)))))
-    if np.max(h) * fastest > RESOLUTION * (p - 1):
-        needed = int(np.ceil(np.sum(h) * fastest / (RESOLUTION * (p - 1))))
-        warnings.warn(f"the time elements are too long for this system: its fastest free motion has rate "
-                      f"|s| = {fastest:.3g} per unit psi, and an element of degree {p - 1} follows it only while "
-                      f"h |s| <= {RESOLUTION * (p - 1):g}, but h |s| = {np.max(h) * fastest:.3g}; use at least "
-                      f"{needed} elements (or more nodes per element)", ResolutionWarning, stacklevel=4)
+    ratio = float(np.max(h)) * fastest / (p - 1)
+    needed = int(np.ceil(np.sum(h) * fastest / (RESOLUTION * (p - 1))))
+    return ratio, needed, fastest
+
+
+def _too_long(ratio, needed, fastest, p, over="over the period"):
+    return (f"the time elements are too long for this system: its fastest free motion has rate |s| = {fastest:.3g} "
+            f"per unit psi, and an element of degree {p - 1} follows it only while h |s| <= {RESOLUTION * (p - 1):g}, "
+            f"but h |s| = {ratio * (p - 1):.3g}; use at least {needed} elements {over} (n_elements), or more nodes "
+            "per element (n_nodes)")
 
 
 def _singular(rcond, where, n_nodes, nodes, why=None):
@@ -341,7 +364,7 @@ def _solve(matrix, rhs, where, n_nodes, nodes):
     x = c.reshape(-1, *[1] * (rhs.ndim - 1)) * y
     if not np.all(np.isfinite(x)):
         raise _singular(0.0, where, n_nodes, nodes)
-    return x
+    return x, float(rcond)
 
 
 def _result(system, edges, element, states, *, nodes, periodic):
@@ -371,9 +394,22 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     :math:`u'' + 2u' + 3u = \sum_{n=1}^5(\sin n\psi + \cos n\psi)` (Eq. (3.15))
     the defaults reach a maximum error of 3e-10 over the period; the book's element,
     ``n_elements=1, n_nodes=17, nodes="equispaced"``, cannot follow five harmonics
-    (error 0.4; 2.5e-3 with three). Coefficients must be periodic with the
-    system's period (checked at 0 and T), and a :class:`ResolutionWarning` is
-    issued when the elements are too long for the system's fastest free motion.
+    (error 0.4; 2.5e-3 with three). The system's coefficients are periodic
+    (checked by :class:`~rotorlib.periodic.PeriodicSystem`).
+
+    No answer is returned that the elements cannot vouch for:
+
+    * a problem with no unique periodic solution (an undamped system forced at
+      resonance, a free rigid mode: a Floquet multiplier within 1e-8 of 1) is
+      refused on every mesh;
+    * where the elements are too long for the system's fastest free motion
+      (h|s| > degree), the answer is compared with the one on twice the
+      elements: a change above half the response with h|s| > 1.5 degree is
+      refused, a change above 1e-6 of it gives a :class:`ResolutionWarning` with
+      the estimated error, a smaller one (a stiff mode driven quasi-statically)
+      is accepted silently. (A coarse mesh that the free-motion rule accepts can
+      still miss fast forcing: the book's one element of 17 nodes has error 0.4
+      on five harmonics.)
 
     Parameters
     ----------
@@ -396,7 +432,15 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     ------
     ValueError
         For a singular periodic problem (the homogeneous system has a T-periodic
-        solution, e.g. undamped and forced at resonance), and for bad arguments.
+        solution, e.g. undamped and forced at resonance), for a mesh that does not
+        resolve the response (the message gives the elements needed), and for bad
+        arguments.
+
+    Warns
+    -----
+    ResolutionWarning
+        When the answer is degraded: it changes by more than 1e-6 of its size on
+        twice the elements.
 
     References
     ----------
@@ -413,17 +457,43 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     n_elements = _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
     n_nodes, nodes = _check_nodes(n_nodes, nodes)
     _check_size(n_elements, n_nodes, system.n_dof)
-    _check_periodic(system)
-    return _periodic(system, n_elements, n_nodes, nodes)[0]
+    response, (ratio, needed, fastest) = _periodic(system, n_elements, n_nodes, nodes, resolution=True)
+    if ratio <= RESOLUTION:
+        return response[0]
+    # The free-motion rule is about transients, which a periodic response lacks: a stiff mode driven
+    # quasi-statically is followed by elements far longer than its period. So the flagged answer is judged by the
+    # same problem on twice the elements (the difference estimates the coarse answer's error).
+    finer = 2 * n_elements
+    if finer > MAX_ELEMENTS or finer * (2 * system.n_dof * n_nodes) ** 2 > MAX_ENTRIES:
+        warnings.warn(_too_long(ratio, needed, fastest, n_nodes) + " (not checked against a finer mesh: it would "
+                      "exceed the size limits)", ResolutionWarning, stacklevel=2)
+        return response[0]
+    fine = _periodic(system, finer, n_nodes, nodes)[0]
+    coarse = response[0]
+    size = float(np.max(np.abs(fine.displacement)))
+    change = float(np.max(np.abs(coarse.displacement - np.asarray(fine.evaluate(coarse.psi)).reshape(
+        coarse.displacement.shape)))) / size if size > 0 else 0.0
+    if change > PERIODIC_REFUSE and ratio > RESOLUTION_LIMIT:
+        raise ValueError(f"{_too_long(ratio, needed, fastest, n_nodes)}: on {finer} elements the response changes "
+                         f"by {change:.2g} of its size, so this mesh does not resolve it")
+    if change > PERIODIC_WARN:
+        warnings.warn(f"{_too_long(ratio, needed, fastest, n_nodes)}: on {finer} elements the response changes by "
+                      f"{change:.2g} of its size (the error of this answer, roughly)", ResolutionWarning, stacklevel=2)
+    return coarse
 
 
-def _periodic(system, n_elements, n_nodes, nodes, loads=()):
+def _periodic(system, n_elements, n_nodes, nodes, loads=(), *, resolution=False):
     """Periodic responses of the checked ``system`` to its own forcing and to each of ``loads``, with one
-    factorization: each load is a callable ``load(psi) -> (m, n)`` of a 1-D array of azimuths."""
+    factorization: each load is a callable ``load(psi) -> (m, n)`` of a 1-D array of azimuths. With
+    ``resolution``, also the free-motion measure of :func:`_resolution`.
+
+    A singular periodic problem is refused at any mesh: by the condition estimate of the time-element matrix,
+    and, where that is suspicious but not conclusive (a coarse mesh moves a multiplier off 1 by its phase
+    error), by the Floquet multipliers of the homogeneous system."""
     n, p = system.n_dof, n_nodes
     element = _element(n_nodes, nodes)
     edges = np.linspace(0.0, system.period, n_elements + 1)
-    big, rhs = _element_matrices(system, edges, element)
+    big, rhs, measure = _element_matrices(system, edges, element)
     psi, wq = _quadrature_times(edges, element)
     rhs = [rhs] + [_element_loads(element, wq, np.asarray(load(psi.ravel()), dtype=float).reshape(*psi.shape, n))
                    for load in loads]
@@ -435,22 +505,31 @@ def _periodic(system, n_elements, n_nodes, nodes, loads=()):
     size = distinct * 2 * n
     matrix = sp.coo_matrix((big.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size)).tocsr()
     vectors = np.stack([np.bincount(dof.ravel(), weights=b.ravel(), minlength=size) for b in rhs], axis=1)
-    states = _solve(matrix, vectors, "periodic", n_nodes, nodes).reshape(distinct, 2 * n, len(rhs))
+    states, rcond = _solve(matrix, vectors, "periodic", n_nodes, nodes)
+    if rcond < RCOND_SUSPECT:
+        _refuse_resonance(system, rcond)
+    states = states.reshape(distinct, 2 * n, len(rhs))
     states = np.concatenate([states, states[:1]])
-    return [_result(system, edges, element, states[:, :, k], nodes=nodes, periodic=True) for k in range(len(rhs))]
+    out = [_result(system, edges, element, states[:, :, k], nodes=nodes, periodic=True) for k in range(len(rhs))]
+    return (out, measure) if resolution else out
 
 
-def _check_periodic(system):
-    """Refuse coefficients whose values at 0 and T differ: they are not periodic with the system's period."""
-    # the ends, and seven points spread by the golden ratio (never all on a harmonic's zeros) to set the scale
-    inner = np.mod(0.6180339887498949 * np.arange(1, 8), 1.0)
-    sample = system.at(system.period * np.concatenate([[0.0], inner, [1.0]]))
-    for name, values in zip(("mass", "damping", "stiffness", "forcing"), sample, strict=True):
-        scale = max(float(np.max(np.abs(values))), 1e-300)
-        gap = float(np.max(np.abs(values[-1] - values[0])))
-        if gap > 1e-8 * scale:
-            raise ValueError(f"{name} is not periodic with the system's period T = {system.period:g}: its values at "
-                             f"psi = 0 and psi = T differ by {gap:.3g} (give the period of the coefficients)")
+def _refuse_resonance(system, rcond):
+    """Refuse a system whose homogeneous part has a Floquet multiplier within RESONANCE_TOLERANCE of 1."""
+    if 2 * system.n_dof > MAX_STATES:
+        return      # too large for a dense Floquet analysis: the condition estimate alone decides
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)   # an accuracy short of 1e-12 is plenty for this test
+        try:
+            multipliers = floquet(system.homogeneous()).multipliers
+        except (ValueError, RuntimeError):   # Φ overflows or does not settle: a fast-growing system, not resonant
+            return
+    distance = float(np.min(np.abs(multipliers - 1.0)))
+    if distance <= RESONANCE_TOLERANCE:
+        raise ValueError(f"the periodic problem has no unique solution: the homogeneous system has a Floquet "
+                         f"multiplier at 1 (|Λ - 1| = {distance:.1e}; the time-element matrix's reciprocal condition "
+                         f"is {rcond:.1e} on this mesh): an undamped system forced at resonance, or a free rigid "
+                         "mode. Add damping or remove the free mode")
 
 
 def _initial_state(value, name, n):
@@ -471,6 +550,11 @@ def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, node
     (for one element, the book's initial-condition solve of Section 3.3). The
     nodal error falls as :math:`h^{p-1}` (p = ``n_nodes``): the test space is the
     trial space vanishing at each element's start.
+
+    An element of degree d follows the free motion :math:`e^{s\psi}` while
+    :math:`h|s| \le d`; beyond :math:`h|s| = 1.5d` the march's error is of order
+    one (measured on :math:`q'' + q = 0`), so such a mesh is refused with the number
+    of elements needed, and the band between gives a :class:`ResolutionWarning`.
 
     Parameters
     ----------
@@ -495,8 +579,15 @@ def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, node
     Raises
     ------
     ValueError
-        If an element's system is singular, if the response leaves the float
-        range (an unstable system over a long time), and for bad arguments.
+        If the elements are too long for the system's fastest free motion
+        (h|s| > 1.5 d; the message gives the elements needed), if an element's
+        system is singular, if the response leaves the float range (an unstable
+        system over a long time), and for bad arguments.
+
+    Warns
+    -----
+    ResolutionWarning
+        When d < h|s| <= 1.5 d: the answer is degraded.
 
     References
     ----------
@@ -515,13 +606,34 @@ def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, node
     t_end = _v.bounded(t_end, "t_end", 1e-9, 1e6)
     n_elements = _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
     n_nodes, nodes = _check_nodes(n_nodes, nodes)
-    p, m = n_nodes, (n_nodes - 1) * 2 * n
+    p = n_nodes
     _check_size(n_elements, n_nodes, n)
     element = _element(n_nodes, nodes)
     edges = np.linspace(0.0, t_end, n_elements + 1)
-    big, rhs = _element_matrices(system, edges, element)
+    big, rhs, (ratio, needed, fastest) = _element_matrices(system, edges, element)
+    error = n_elements * _element_error(fastest * t_end / n_elements, element)
+    if error > MARCH_REFUSE:
+        raise ValueError(f"{_too_long(ratio, needed, fastest, p, f'over t_end = {t_end:g}')}: over {n_elements} "
+                         f"elements the error of that motion would reach {error:.2g} of its size, so no answer is "
+                         "returned")
+    if error > MARCH_WARN:
+        warnings.warn(f"the time elements are too long for this system's fastest free motion (rate |s| = "
+                      f"{fastest:.3g}): over {n_elements} elements its error reaches about {error:.2g} of its size; "
+                      f"use more elements (n_elements; {needed} keep h |s| <= degree) or more nodes per element "
+                      "(n_nodes)", ResolutionWarning, stacklevel=2)
+    states = _march(big, rhs, np.concatenate([q0, v0]), n_nodes, nodes)
+    if not np.all(np.isfinite(states)):
+        raise ValueError(f"the response leaves the float range before t_end = {t_end:g} (an unstable system): "
+                         "shorten t_end")
+    return _result(system, edges, element, states, nodes=nodes, periodic=False)
+
+
+def _march(big, rhs, start, n_nodes, nodes):
+    """Nodal states (q, v) of an element-by-element march from ``start`` (2n,), element matrices ``big``, ``rhs``."""
+    n_elements, p, two_n = big.shape[0], n_nodes, big.shape[2]
+    m = (p - 1) * two_n
     own = big[:, 1:, :, 1:, :].reshape(n_elements, m, m)
-    known = big[:, 1:, :, 0, :].reshape(n_elements, m, 2 * n)
+    known = big[:, 1:, :, 0, :].reshape(n_elements, m, two_n)
     scale = _reciprocal(np.abs(own).max(axis=2))[:, :, None]                # row equilibration
     own, known, load = own * scale, known * scale, rhs[:, 1:].reshape(n_elements, m, 1) * scale
     short = "an element too long for the system's time scales: use more elements"
@@ -529,21 +641,38 @@ def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, node
         solved = np.linalg.solve(own, np.concatenate([load, known, np.broadcast_to(np.eye(m), own.shape)], axis=2))
     except np.linalg.LinAlgError:
         raise _singular(0.0, "initial-value element", n_nodes, nodes, short) from None
-    inverse = solved[:, :, 1 + 2 * n:]                 # for the condition number only; the march uses the solves
+    inverse = solved[:, :, 1 + two_n:]                 # for the condition number only; the march uses the solves
     rcond = 1.0 / (np.abs(own).sum(axis=1).max(axis=1) * np.abs(inverse).sum(axis=1).max(axis=1))
     worst = int(np.argmin(rcond))
     if not rcond[worst] > RCOND_LIMIT:
         raise _singular(rcond[worst], f"initial-value (element {worst + 1})", n_nodes, nodes, short)
-    states = np.empty((n_elements * (p - 1) + 1, 2 * n))
-    states[0] = np.concatenate([q0, v0])
+    states = np.empty((n_elements * (p - 1) + 1, two_n))
+    states[0] = start
     with np.errstate(over="ignore", invalid="ignore"):
         for e in range(n_elements):
-            rest = solved[e, :, 0] - solved[e, :, 1:1 + 2 * n] @ states[e * (p - 1)]
-            states[e * (p - 1) + 1:(e + 1) * (p - 1) + 1] = rest.reshape(p - 1, 2 * n)
-    if not np.all(np.isfinite(states)):
-        raise ValueError(f"the response leaves the float range before t_end = {t_end:g} (an unstable system): "
-                         "shorten t_end")
-    return _result(system, edges, element, states, nodes=nodes, periodic=False)
+            rest = solved[e, :, 0] - solved[e, :, 1:1 + two_n] @ states[e * (p - 1)]
+            states[e * (p - 1) + 1:(e + 1) * (p - 1) + 1] = rest.reshape(p - 1, two_n)
+    return states
+
+
+def _element_error(z, element):
+    """The error of one element on the free motion it must follow: q'' + q = 0 from (1, 0) over an element of
+    length z = h|s| (ψ scaled by the rate |s|), against (cos z, −sin z) at its end.
+
+    The element's one-step map is a rational approximation of e^{hs}: its error at z is what a motion of rate
+    |s| loses per element (for a growing or decaying motion of the same rate it is of the same order), and a
+    march accumulates it element by element. Measured on q'' + q = 0 over 20 elements, 20 × this estimate matches
+    the observed error to within a factor of ~2 where it is below order one.
+    """
+    if z == 0.0:
+        return 0.0
+    probe = PeriodicSystem(1.0, 0.0, 1.0)
+    big, rhs, _ = _element_matrices(probe, np.array([0.0, z]), element)
+    try:
+        end = _march(big, rhs, np.array([1.0, 0.0]), element.x.size, "lobatto")[-1]
+    except ValueError:
+        return np.inf
+    return float(np.hypot(end[0] - np.cos(z), end[1] + np.sin(z)))
 
 
 def _evaluate(response, psi, values, derivative, derivative_name):

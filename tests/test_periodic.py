@@ -80,8 +80,12 @@ def test_bad_input_is_named(kwargs, error, text):
 
 
 def test_a_callable_that_changes_shape_later_is_caught():
-    sys = PeriodicSystem(1.0, lambda p: 1.0 if p < 1 else [1.0, 2.0], 1.0)
-    with pytest.raises(ValueError, match=r"damping\(psi\) must return the shape it returned at psi = 0"):
+    # over most of the period: caught at construction, where the coefficients are sampled over the period
+    with pytest.raises(ValueError, match=r"^damping\(psi\) must return the shape it returned at psi = 0"):
+        PeriodicSystem(1.0, lambda p: 1.0 if p < 1 else [1.0, 2.0], 1.0)
+    # at one azimuth the samples miss: caught when a consumer evaluates there, and the message names the system
+    sys = PeriodicSystem(1.0, lambda p: [1.0, 2.0] if p == 2.0 else 1.0, 1.0)
+    with pytest.raises(ValueError, match=r"the system's damping\(psi\) must return the shape it returned at psi = 0"):
         sys.at([0.0, 2.0])
 
 
@@ -96,9 +100,15 @@ def test_constants_are_copied_and_callback_outputs_checked():
 
 
 def test_a_mass_that_vanishes_away_from_zero_is_refused():
-    sys = PeriodicSystem(lambda p: np.cos(p / 2) ** 2, 0.1, 1.0)
-    with pytest.raises(ValueError, match="mass must be nonsingular at every psi"):
-        sys.state_matrix(np.pi)
+    # cos²(ψ/2) = (1 + cos ψ)/2 touches zero at ψ = π only, where no sample falls: found by the local search
+    with pytest.raises(ValueError, match=r"mass\(psi\) must be nonsingular at every psi of the period: near psi = "
+                                         r"3.14159"):
+        PeriodicSystem(lambda p: np.cos(p / 2) ** 2, 0.1, 1.0)
+    # a 2 x 2 mass whose determinant changes sign between samples (singular at ψ = 1 and 1 + π)
+    with pytest.raises(ValueError, match=r"mass.* must be nonsingular at every psi of the period"):
+        PeriodicSystem(lambda p: np.array([[1.0, 0.0], [0.0, np.sin(p - 1.0)]]), np.eye(2), np.eye(2))
+    # the book's systems stay accepted: a mass that varies but never vanishes
+    PeriodicSystem(lambda p: 1.0 + 0.9 * np.cos(p), 0.1, 1.0)
 
 
 def test_from_function_calls_the_shared_function_once_per_azimuth():

@@ -170,9 +170,12 @@ def test_plots():
     (lambda: st.floquet(mathieu(1, 1)), ValueError, "period"),
     (lambda: st.floquet("A", 1.0), TypeError, "system"),
     (lambda: st.floquet(lambda t: np.ones((2, 3)), 1.0), ValueError, "system"),
-    (lambda: st.floquet(lambda t: np.eye(2) * (np.nan if t > 0.5 else 1.0), 1.0), ValueError, "psi = 0.5"),
+    (lambda: st.floquet(lambda t: np.eye(2) * (np.nan if t > 0.5 else 1.0), 1.0), ValueError,
+     "system returned a value that is not finite at psi = 0.6"),
     (lambda: st.floquet(lambda t: np.eye(2) if t < 0.5 else np.eye(3), 1.0, method="piecewise-exponential",
-                        n_steps=4), ValueError, "psi"),
+                        n_steps=4), ValueError, "system must return shape"),
+    (lambda: st.floquet(lambda t: np.eye(2) * (1 + 0.05 * t), 1.0), ValueError, "system.* not periodic with period"),
+    (lambda: st.floquet(lambda t: np.eye(2) * np.cos(t), np.pi), ValueError, "system.* not periodic with period"),
     (lambda: st.floquet(_damped_two_dof(), 3.0), ValueError, "period"),
 ])
 def test_bad_input(call, exc, word):
@@ -341,7 +344,8 @@ def test_vectorized_from_function_messages():
     psi = np.linspace(0.0, 6.2, 632)
     nan_at = PeriodicSystem.from_function(lambda p: (1.0, 0.1, np.where(np.abs(p - 0.98) < 0.01, np.nan, 1.0), 0.0),
                                           vectorized=True)
-    with pytest.raises(ValueError, match=r"stiffness\(psi\) .* not finite at psi = 0.97"):
+    with pytest.raises(ValueError,
+                       match=r"the system's coefficients\(psi\)\[2\] \(stiffness\) .* not finite at psi = 0.97"):
         nan_at.at(psi)                                      # the azimuth itself, not the range
     with pytest.raises(ValueError, match="first axis runs over the azimuths"):
         PeriodicSystem.from_function(lambda p: (np.eye(2), np.eye(2), np.eye(2), np.zeros(2)), vectorized=True)

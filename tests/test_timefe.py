@@ -171,8 +171,10 @@ def test_node_placement_changes_the_basis_not_the_solution():
     # equispaced and Lobatto Lagrange bases span the same polynomials and the quadrature is exact for them, so the
     # Galerkin solutions agree to round-off (reference: the other placement); only conditioning differs
     for n_elements, n_nodes in ((1, 11), (16, 6), (1, 17)):
-        a = timefe.periodic_response(scalar_system(), n_elements=n_elements, n_nodes=n_nodes, nodes="equispaced")
-        b = timefe.periodic_response(scalar_system(), n_elements=n_elements, n_nodes=n_nodes, nodes="lobatto")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", timefe.ResolutionWarning)   # 1 x 11 is too coarse: see below
+            a = timefe.periodic_response(scalar_system(), n_elements=n_elements, n_nodes=n_nodes, nodes="equispaced")
+            b = timefe.periodic_response(scalar_system(), n_elements=n_elements, n_nodes=n_nodes, nodes="lobatto")
         assert np.max(np.abs(a.evaluate(FINE) - b.evaluate(FINE))) < 1e-9
     # the book's element with 16 elements × 6 nodes (Fig. 3.1a-b): reference exact (harmonic balance)
     book = timefe.periodic_response(scalar_system(), n_elements=16, n_nodes=6, nodes="equispaced")
@@ -465,18 +467,64 @@ def test_time_response_is_a_frozen_record():
         r.n_nodes = 3
 
 
-def test_elements_too_long_for_the_system_warn():
-    # q'' + 400 q = sin 20 psi (a hostile review's case): rate |s| = 20, 4 elements of degree 16 give h|s| = 31 > 16
+def test_elements_too_long_for_the_motion_are_refused_or_warned():
+    # q'' + 400 q = sin 20 psi (a hostile review's case): rate |s| = 20, 4 elements of degree 16 give h|s| = 31 > 1.5
+    # x 16, and twice the elements change the answer by order one: refused, with the elements the rule asks for
     fast = PeriodicSystem(1.0, 0.01, 400.0, lambda p: np.sin(20 * p))
-    with pytest.warns(timefe.ResolutionWarning, match="use at least 8 elements"):
+    with pytest.raises(ValueError, match="use at least 8 elements over the period"):
         timefe.periodic_response(fast)
-    with pytest.warns(timefe.ResolutionWarning, match="too long"):
-        timefe.initial_value_response(PeriodicSystem(1.0, 0.0, 1.0), q0=1.0, v0=0.0, t_end=100.0, n_elements=10)
     with warnings.catch_warnings():
         warnings.simplefilter("error", timefe.ResolutionWarning)   # resolved: no warning
         timefe.periodic_response(fast, n_elements=12)
+    # a march: h|s| = 10 against degree 5 loses order one per element: refused, with the elements h|s| <= d needs
+    free = PeriodicSystem(1.0, 0.0, 1.0)
+    with pytest.raises(ValueError, match=r"use at least 20 elements over t_end = 100 \(n_elements\)"):
+        timefe.initial_value_response(free, q0=1.0, v0=0.0, t_end=100.0, n_elements=10)
+    # h|s| = 2.5: degraded, and the warning's estimate is the error (exact: cos ψ)
+    with pytest.warns(timefe.ResolutionWarning, match=r"its error reaches about 0\.00[5-9]"):
+        degraded = timefe.initial_value_response(free, q0=1.0, v0=0.0, t_end=25.0, n_elements=10)
+    actual = np.max(np.abs(degraded.displacement[0] - np.cos(degraded.psi)))
+    assert 2e-3 < actual < 2e-2
+    # the estimate follows the measured error table of q'' + q = 0 over 20 elements (timefe.RESOLUTION comment):
+    # 17 nodes at h|s| = d: 5.1e-3 measured; 6 nodes at 0.5 d: 1.3e-2
+    for n_nodes, ratio, measured in ((17, 1.0, 5.1e-3), (6, 0.5, 1.3e-2)):
+        estimate = 20 * timefe._element_error(ratio * (n_nodes - 1), timefe._element(n_nodes, "lobatto"))
+        assert measured / 2 < estimate < 2 * measured
+    # the issue's case: q'' - q' + q = 0.5 grows like e^{ψ/2}; two elements of 50 returned the static 0.5 before
+    with pytest.raises(ValueError, match="use at least 20 elements"):
+        timefe.initial_value_response(PeriodicSystem(1.0, -1.0, 1.0, 0.5), q0=0.0, v0=0.0, t_end=100.0, n_elements=2)
+
+
+def test_a_periodic_answer_is_judged_by_a_finer_mesh_where_the_free_motion_rule_flags_it():
+    # Eq. (3.15) on one 11-node element: h|s| = 2π√3 = 10.9 > 10 flags it, and five harmonics are not followed (the
+    # answer moves by ~0.6 on two elements): a warning that gives the estimated error
+    with pytest.warns(timefe.ResolutionWarning, match=r"on 2 elements the response changes by 0\.6"):
+        coarse = timefe.periodic_response(scalar_system(), n_elements=1, n_nodes=11)
+    assert max_error(coarse) > 0.1                                      # exact: harmonic balance
+    # a stiff mode driven quasi-statically (ω = 50.7, h|s| = 5 x degree): no warning, and right to 1e-12
+    stiff = PeriodicSystem(1.0, 0.0, 50.7**2, lambda p: np.cos(p))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", timefe.ResolutionWarning)
+        response = timefe.periodic_response(stiff)
+    exact_stiff = np.cos(FINE) / (50.7**2 - 1.0)                        # exact: the one harmonic's amplitude
+    assert np.max(np.abs(response.evaluate(FINE) - exact_stiff)) < 1e-12 * np.max(np.abs(exact_stiff))
+
+
+def test_resonance_is_refused_on_every_mesh():
+    # q'' + q = cos ψ has no periodic solution. On coarse meshes the elements' phase error moves the discrete
+    # multiplier off 1 and the matrix looks healthy (rcond 1e-5 at 1 x 6); the Floquet multipliers decide
+    resonant = PeriodicSystem(1.0, 0.0, 1.0, lambda p: np.cos(p))
+    for n_elements, n_nodes in ((1, 6), (2, 6), (1, 17), (4, 17), (16, 17)):
+        with pytest.raises(ValueError, match=r"no unique|singular"):
+            timefe.periodic_response(resonant, n_elements=n_elements, n_nodes=n_nodes)
+    with pytest.raises(ValueError, match="Floquet multiplier at 1"):
+        timefe.periodic_response(resonant, n_elements=2, n_nodes=6)
+    # light damping (ζ = 0.001) has a periodic solution, amplitude 1/(2ζ) = 500: answered (exact: sin ψ / 0.002)
+    light = PeriodicSystem(1.0, 0.002, 1.0, lambda p: np.cos(p))
+    answer = timefe.periodic_response(light)
+    assert np.max(np.abs(answer.evaluate(FINE) - np.sin(FINE) / 0.002)) < 1e-8 * 500
 
 
 def test_coefficients_not_periodic_with_the_period_are_refused():
-    with pytest.raises(ValueError, match="forcing is not periodic with the system's period T = 1"):
+    with pytest.raises(ValueError, match=r"forcing\(psi\) is not periodic with period = 1"):
         timefe.periodic_response(PeriodicSystem(1.0, 0.2, 3.0, np.sin, period=1.0))
