@@ -234,8 +234,9 @@ def _check_periodic(func, period):
     """Refuse a callable A(ψ) that does not repeat with ``period`` (as :class:`~rotorlib.periodic.PeriodicSystem`
     does for its coefficients, to the same relative tolerance, on fewer samples: a callable is called per point)."""
     base = period * np.mod(0.6180339887498949 * np.arange(8), 1.0)
-    here = np.array([_call_matrix(func, float(p), "system", "psi") for p in base])
-    there = [_call_matrix(func, float(p + period), "system", "psi", here.shape[1:]) for p in base]
+    shape = _call_matrix(func, 0.0, "system", "psi").shape
+    here = np.array([_call_matrix(func, float(p), "system", "psi", shape) for p in base])
+    there = [_call_matrix(func, float(p + period), "system", "psi", shape) for p in base]
     gap = np.abs(np.array(there) - here).reshape(base.size, -1).max(axis=1)
     scale = float(np.max(np.abs(here)))
     worst = int(np.argmax(gap))
