@@ -37,6 +37,10 @@ MAX_ADVANCE_RATIO = 0.5
 MAX_SLOPE = 0.5
 #: A ResolutionWarning when the time elements' error indicator exceeds this share of the largest tip deflection.
 TIME_ERROR_WARN = 0.05
+#: ... and a refusal beyond this share, where the error may be as large as the answer: on the stand-in rotor's three
+#: cases with 1-2 coarse elements (3-9 nodes) the indicator measured 0.3 to 10 times the true error (against 24
+#: elements), and cases past 0.5 had errors of 0.07 to 0.64 of the tip deflection.
+TIME_ERROR_REFUSE = 0.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -440,7 +444,7 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
         f = base_f + sum(c * p[0] for c, p in zip(coef, parts, strict=True))
         v = base_v + sum(c * p[1] for c, p in zip(coef, parts, strict=True))
         rate, w_slope = (1.0 - h) * v @ shape.T, f @ slope.T                  # w* and w' over the blade
-        _small_angles(np.max(np.abs(w_slope)), case)
+        _small_angles(np.max(np.abs(w_slope)), case, rotor)
         load = blade_forcing(**controls, inflow=value).evaluate(r[None, :], psi[:, None], rate=rate, slope=w_slope)
         return 0.5 * rotor.solidity * rotor.lift_slope * float(weights @ load @ dr)
 
@@ -480,6 +484,11 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
     mismatch = float(np.max(np.abs(tip @ (np.asarray(response.velocity_at(psi)).reshape(n_modes, -1)
                                           - np.asarray(response.evaluate(psi, 1)).reshape(n_modes, -1)))))
     size = float(np.max(np.abs(tip @ np.asarray(response.evaluate(psi)).reshape(n_modes, -1))))
+    if mismatch > TIME_ERROR_REFUSE * size:
+        raise ValueError(f"the time elements cannot follow this response: |v - dq/dψ| at the tip reaches "
+                         f"{mismatch:.2g}, {mismatch / size:.0%} of the largest tip deflection, so the answer is not "
+                         f"returned; use more time_elements or time_nodes (the defaults, 4 x 17, are good to ~1e-12 "
+                         "for the stand-in rotor)")
     if mismatch > TIME_ERROR_WARN * size:
         warnings.warn(f"the time elements do not resolve this response: |v - dq/dψ| at the tip reaches "
                       f"{mismatch:.2g}, {mismatch / size:.0%} of the largest tip deflection; use more time_elements or "
@@ -526,11 +535,12 @@ def _check_case(case, hub_offset):
                          f"{-climb:.3g} through the disk; at most 0.5 in magnitude is accepted")
 
 
-def _small_angles(largest_slope, case):
+def _small_angles(largest_slope, case, rotor):
     if largest_slope > MAX_SLOPE:
-        raise ValueError(f"case flaps the blade to slopes of {np.degrees(np.arctan(largest_slope)):.0f}°, beyond the "
-                         f"small-angle model (at most {np.degrees(np.arctan(MAX_SLOPE)):.0f}° accepted): reduce the "
-                         "collective or the cyclic")
+        raise ValueError(f"case flaps the blade of rotor (lock_number = {rotor.lock_number:g}) to slopes of "
+                         f"{np.degrees(np.arctan(largest_slope)):.0f}°, beyond the small-angle model (at most "
+                         f"{np.degrees(np.arctan(MAX_SLOPE)):.0f}° accepted): reduce the case's collective or cyclic, "
+                         "or the rotor's Lock number")
 
 
 # ---- beyond the book: forward-flight stability, loads, trim ---------------------------------------------------
@@ -867,9 +877,17 @@ def root_loads(response):
     if not isinstance(response, ForwardFlightResponse):
         raise TypeError(f"response must be a ForwardFlightResponse (from forward_flight_response), got "
                         f"{_v._describe(response)}")
-    m = LOAD_POINTS_PER_BLADE * response.rotor.n_blades
-    psi = 2 * np.pi * np.arange(m) / m
-    shear, moment = _blade_loads(response, psi)
+    # a record whose fields were replaced by hand fails inside the summation: say so, naming the argument
+    try:
+        m = LOAD_POINTS_PER_BLADE * _v.positive_int(response.rotor.n_blades, "n_blades")
+        psi = 2 * np.pi * np.arange(m) / m
+        shear, moment = _blade_loads(response, psi)
+    except (TypeError, ValueError, AttributeError, IndexError) as exc:
+        raise ValueError(f"response is not a consistent ForwardFlightResponse (its fields are not those "
+                         f"forward_flight_response made): {exc}") from exc
+    if not (np.all(np.isfinite(shear)) and np.all(np.isfinite(moment))):
+        raise ValueError("response gives loads that are not finite: its fields are not those forward_flight_response "
+                         "made")
     return _loads_record(psi, ("shear", "moment"), np.stack([shear, moment], axis=1), 1)
 
 

@@ -371,6 +371,10 @@ def _adaptive_magnus(func, period, vectorised, n, a0):
     """
     norm = float(np.max(np.abs(np.linalg.eigvals(a0))))
     k = max(MAGNUS_START, int(np.ceil(2.0 * period * norm)))   # h·ρ(A) ≤ 1/2 at ψ = 0; the estimate does the rest
+    if k > MAX_STEPS:
+        raise ValueError(f"system is too fast for its period: ρ(A(0)) = {norm:.3g} over period T = {period:.3g} needs "
+                         f"at least 2 T ρ = {k:.3g} Magnus pieces, more than MAX_STEPS = {MAX_STEPS}; a transition "
+                         "matrix over so many oscillations is not computed (shorten the period or rescale the system)")
     previous, previous_k, estimate, last_change = None, None, np.inf, np.inf
 
     def pieces(first, count, h):

@@ -244,11 +244,15 @@ def test_cases_outside_the_equation_are_refused_by_name(change, word):
         rt.forward_flight_response(hingeless_rotor(), case)
 
 
-def test_a_coarse_time_mesh_warns_with_its_error_indicator():
-    # one 5-node element: 71 % error in the tip response (against 24 elements); the indicator |v - dq/dψ| flags it
+def test_a_coarse_time_mesh_warns_or_is_refused_by_its_error_indicator():
+    # one 6-node element, case 1: 1.9e-2 error in the tip response (against 24 elements), indicator 13 % of the
+    # tip deflection: degraded, warned about
     with pytest.warns(ResolutionWarning, match="time_elements"):
-        coarse = rt.forward_flight_response(hingeless_rotor(), _CASES[1], time_elements=1, time_nodes=5, n_modes=1)
-    assert coarse.time_error > 0.01
+        coarse = rt.forward_flight_response(hingeless_rotor(), _CASES[0], time_elements=1, time_nodes=6)
+    assert coarse.time_error > 0.005              # absolute |v - dq/dψ|: 13 % of a 0.064 tip deflection
+    # one 5-node element, case 3: 64 % error, indicator 92 % of the deflection: refused, naming the settings
+    with pytest.raises(ValueError, match="cannot follow this response.*time_elements or time_nodes"):
+        rt.forward_flight_response(hingeless_rotor(), _CASES[2], time_elements=1, time_nodes=5)
     fine = rt.forward_flight_response(hingeless_rotor(), _CASES[1])
     assert fine.time_error < 1e-9                 # measured 3e-11, for a true error of 2e-13
 
