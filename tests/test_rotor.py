@@ -251,7 +251,7 @@ def test_a_coarse_time_mesh_warns_or_is_refused_by_its_error_indicator():
         coarse = rt.forward_flight_response(hingeless_rotor(), _CASES[0], time_elements=1, time_nodes=6)
     assert coarse.time_error > 0.005              # absolute |v - dq/dψ|: 13 % of a 0.064 tip deflection
     # one 5-node element, case 3: 64 % error, indicator 92 % of the deflection: refused, naming the settings
-    with pytest.raises(ValueError, match="cannot follow this response.*time_elements or time_nodes"):
+    with pytest.raises(ValueError, match=r"cannot follow this response.*time_elements or time_nodes"):
         rt.forward_flight_response(hingeless_rotor(), _CASES[2], time_elements=1, time_nodes=5)
     fine = rt.forward_flight_response(hingeless_rotor(), _CASES[1])
     assert fine.time_error < 1e-9                 # measured 3e-11, for a true error of 2e-13
