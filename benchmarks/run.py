@@ -4,7 +4,9 @@ These machines are shared and noisy, so absolute times mean little; a ratio
 against a baseline measured seconds earlier on the same machine does. Each
 timing is the best of several repeats (the least disturbed one).
 
-Usage: ``python benchmarks/run.py`` (``make bench``); ``--quick`` for fewer repeats.
+Usage: ``python benchmarks/run.py`` (``make bench``). ``--quick`` runs every benchmark once at small sizes, with
+no targets judged (one noisy run decides nothing): ``make test`` runs it, so that a benchmark that no longer runs
+fails the tests rather than rotting until the next ``make bench``.
 """
 
 import argparse
@@ -17,6 +19,13 @@ import numpy as np
 import rotorlib as rl
 
 BENCHMARKS = []
+#: Set by ``--quick``: small sizes, each case once.
+QUICK = False
+
+
+def size(full, quick):
+    """``full``, or ``quick`` in the quick mode."""
+    return quick if QUICK else full
 
 
 def benchmark(name, target_ratio=None, target_seconds=None):
@@ -44,7 +53,7 @@ def best_of(func, repeat):
 
 @benchmark("amplification factor, 10^6 points: vectorized vs Python loop", target_ratio=20.0)
 def amplification_factor():
-    beta = np.linspace(0.0, 3.0, 1_000_000)
+    beta = np.linspace(0.0, 3.0, size(1_000_000, 10_000))
     zeta = 0.1
     beta_list = beta.tolist()
 
@@ -103,7 +112,7 @@ def rotating_beam():
 
 @benchmark("Campbell sweep, 100 speeds x 5 modes (target < 1 s) vs 100 book solves", target_seconds=1.0)
 def campbell_sweep():
-    speeds = np.linspace(0.0, 12.0, 100)
+    speeds = np.linspace(0.0, 12.0, size(100, 10))
     beam = rl.fem.RotatingBeam.uniform()
 
     def candidate():
@@ -113,8 +122,8 @@ def campbell_sweep():
         return np.array([_book_cubic_frequencies(s) for s in speeds])
 
     def check():  # the book approach's error: round-off of its dense solve, ~1e-6 on mode 1 at low speed
-        return np.max(np.abs(np.array([_book_cubic_frequencies(s) for s in speeds[::20]])
-                             / rl.fem.campbell(beam, speeds=speeds[::20], n_modes=5).frequencies - 1))
+        return np.max(np.abs(np.array([_book_cubic_frequencies(s) for s in speeds[::size(20, 5)]])
+                             / rl.fem.campbell(beam, speeds=speeds[::size(20, 5)], n_modes=5).frequencies - 1))
 
     return candidate, baseline, check
 
@@ -210,6 +219,7 @@ def _time_elements_vs_rk4(system, candidate, response_of=lambda result: result):
     transient, revolutions = -np.linalg.solve(np.eye(2 * n) - p_map, g), 0
     while np.max(np.abs(transient[:n])) / scale > fe_error / 4 and revolutions < 1000:
         transient, revolutions = p_map @ transient, revolutions + 1
+    revolutions = size(revolutions, 1)    # quick: the march runs, its accuracy is not the point
 
     def baseline():   # from rest, revolutions + 1 of them; the last one is the answer
         return rl.integrate.rk4_system(system, q0=np.zeros(n), v0=np.zeros(n), t_end=(revolutions + 1) * period,
@@ -289,10 +299,12 @@ def floquet_flap():
 @benchmark("stability sweep, 50 advance ratios, 3 modes: Magnus (default) vs DOP853 at rtol 1e-12", target_seconds=2.0)
 def stability_sweep():
     rotor = rl.examples.hingeless_rotor()
-    mus = np.linspace(0.0, 0.5, 50)
+    mus = np.linspace(0.0, 0.5, size(50, 2))
+
+    n_modes = size(3, 1)
 
     def candidate():
-        return rl.rotor.forward_flight_stability(rotor, mus, n_modes=3)
+        return rl.rotor.forward_flight_stability(rotor, mus, n_modes=n_modes)
 
     def baseline():
         from rotorlib.fem import reduce
@@ -301,7 +313,7 @@ def stability_sweep():
         beam = rotor.blade()
         scale = _aero_scale(beam, rotor)
         return [rl.stability.floquet(reduce(beam, rl.aero.blade_forcing(advance_ratio=mu, inflow=0.0),
-                                            speed=rotor.speed, n_modes=3, scale=scale).system().homogeneous(),
+                                            speed=rotor.speed, n_modes=n_modes, scale=scale).system().homogeneous(),
                                      method="dop853").multipliers for mu in mus]
 
     def check():
@@ -318,13 +330,16 @@ def _fixed_point_trim(rotor, mu, target, alpha_s, tol=1e-10, max_iter=400, relax
     iteration a trim code without Newton would use. With ω = 1 it diverges (spectral radius of I - GJ 1.78 at
     μ = 0.3: the cyclics act mostly on the *other* moment harmonic, the blade's 90° phase lag); ω = 0.3 gives
     0.84. Returns (controls, iterations) or raises after max_iter."""
-    from rotorlib.rotor import _trim_moments
+    def moments(response):   # trim's moments, from the public loads: 1/rev of M + eS over the mean root shear
+        loads = rl.rotor.root_loads(response)
+        c1 = loads.harmonics[1, 1] + rotor.hub_offset * loads.harmonics[1, 0]
+        return np.array([c1.real, -c1.imag]) / loads.harmonics[0, 0].real
 
     def residual(x):
         case = rl.examples.FlightCase(advance_ratio=mu, collective=x[0], twist=np.radians(-8.0), cyclic_cos=x[1],
                                       cyclic_sin=x[2], shaft_tilt=alpha_s)
         r = rl.rotor.forward_flight_response(rotor, case, tol=1e-13)
-        return np.array([r.thrust_coefficient - target, *_trim_moments(r)])
+        return np.array([r.thrust_coefficient - target, *moments(r)])
 
     x = np.array([0.12, 0.0, 0.0])
     r0 = residual(x)
@@ -346,7 +361,7 @@ def trim_vs_fixed_point():
         return rl.rotor.trim(rotor, advance_ratio=0.3, thrust_coefficient=target, shaft_tilt=alpha_s)
 
     def baseline():
-        return _fixed_point_trim(rotor, 0.3, target, alpha_s)
+        return _fixed_point_trim(rotor, 0.3, target, alpha_s, tol=size(1e-10, 1e-2))
 
     def check():
         x, k = baseline()
@@ -359,26 +374,39 @@ def trim_vs_fixed_point():
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="fewer repeats")
+    parser.add_argument("--quick", action="store_true", help="each benchmark once, at small sizes, no targets judged")
     parser.add_argument("-k", metavar="TEXT", default="", help="run only the benchmarks whose name contains TEXT")
     args = parser.parse_args(argv)
-    repeat = 2 if args.quick else 5
+    global QUICK
+    QUICK = args.quick
     failed = False
+    chosen = [b for b in BENCHMARKS if args.k in b[0]]
+    if not chosen:
+        print(f"no benchmark name contains {args.k!r}")
+        return 2
     print(f"{'benchmark':78s} {'time':>11s} {'baseline':>11s} {'speed-up':>9s}  {'target':>8s}")
-    for name, func, target, seconds in BENCHMARKS:
-        if args.k not in name:
-            continue
+    for name, func, target, seconds in chosen:
         candidate, baseline, check = func()
         diff = check()
-        t_new, t_base = best_of(candidate, repeat), best_of(baseline, repeat)
+        if QUICK:    # once each: the code runs and its check holds; timings on small sizes judge nothing
+            t_new, t_base = once(candidate), once(baseline)
+        else:
+            t_new, t_base = best_of(candidate, 5), best_of(baseline, 5)
         ratio = t_base / t_new
         ok = (target is None or ratio >= target) and (seconds is None or t_new < seconds)
-        failed |= not ok
+        failed |= not ok and not QUICK
         goal = f">= {target:g}x" if target else f"< {seconds:g} s" if seconds else "-"
+        verdict = "(quick)" if QUICK else "ok" if ok else "MISSED"
         note = diff if isinstance(diff, str) else f"max difference {diff:.1e}"   # a check may describe itself
         print(f"{name:78s} {t_new * 1e3:9.2f}ms {t_base * 1e3:9.1f}ms {ratio:8.1f}x  {goal:>8s} "
-              f"{'ok' if ok else 'MISSED'}   ({note})")
+              f"{verdict}   ({note})")
     return 1 if failed else 0
+
+
+def once(func):
+    start = timeit.default_timer()
+    func()
+    return timeit.default_timer() - start
 
 
 if __name__ == "__main__":

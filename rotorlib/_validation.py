@@ -6,6 +6,7 @@ that a mistyped argument gets a message such as
 traceback from deep inside numpy.
 """
 
+import inspect
 from numbers import Real
 
 import numpy as np
@@ -13,6 +14,7 @@ import numpy as np
 __all__ = [
     "MAX_ADVANCE_RATIO",
     "MAX_BEAM_SPEED",
+    "accepts",
     "advance_ratio",
     "angle",
     "angles",
@@ -273,7 +275,22 @@ def hub_offset(value, name="hub_offset"):
 
 def callback_output(func, name, *args, shape):
     """``func(*args)`` of a user callback, checked by :func:`callback_values` (its own exceptions propagate)."""
+    accepts(func, name, len(args))
     return callback_values(func(*args), name, shape)
+
+
+def accepts(func, name, n_args, arguments="psi"):
+    """Refuse a callable that cannot take ``n_args`` positional arguments (when its signature can be read), naming
+    it and the ``arguments`` it is called with; builtins and ufuncs without a readable signature pass."""
+    try:
+        signature = inspect.signature(func)
+    except (TypeError, ValueError):
+        return
+    try:
+        signature.bind(*([0.0] * n_args))
+    except TypeError:
+        raise TypeError(f"{name} must be a callable of {n_args} argument{'s' if n_args != 1 else ''} "
+                        f"({arguments}), got {_describe(func)} with signature {signature}") from None
 
 
 def harmonics(value, name="harmonics", *, most=1000):

@@ -77,7 +77,10 @@ def _checked_counts(n_states, n_steps, save_every, names):
 
 def _check_output(out, shape, t):
     """``fun``'s return value as a float array of ``shape``, or a TypeError/ValueError naming ``fun``."""
-    array = np.asarray(out)
+    try:
+        array = np.asarray(out)
+    except ValueError:      # a ragged nested list
+        array = np.asarray(None)
     if array.dtype.kind not in "iuf" or array.dtype == bool:
         raise TypeError(f"fun(t, y) must return real numbers, got {out!r:.60} (dtype {array.dtype}) at t = {t!r}")
     if array.shape != shape:
@@ -202,6 +205,7 @@ def rk4(fun, t_span, y0, *, step, save_every=1):
     """
     if not callable(fun):
         raise TypeError(f"fun must be callable as fun(t, y), got {fun!r:.60}")
+    _v.accepts(fun, "fun", 2, "t, y")
     span = _v.as_float_array(t_span, "t_span")
     if span.shape != (2,):
         raise ValueError(f"t_span must be a pair (t0, t_end), got shape {span.shape}")

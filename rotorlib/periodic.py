@@ -20,7 +20,6 @@ azimuth; every later evaluation is checked for shape and finiteness too.
 Ganguli & Panchore (2016), Eqs. (2.60)-(2.61), (3.2)-(3.3), (4.29)-(4.33).
 """
 
-import inspect
 import warnings
 from dataclasses import dataclass
 from typing import ClassVar, NamedTuple
@@ -50,19 +49,6 @@ _NAMES = ("mass", "damping", "stiffness", "forcing")
 # Fractions of the period where the coefficients are checked: a golden-ratio sequence (never all on the zeros of
 # a harmonic) and 0.
 _CHECK_AZIMUTHS = np.mod(0.6180339887498949 * np.arange(32), 1.0)
-
-
-def _one_argument(func, name):
-    """Refuse a callable that cannot be called as ``func(psi)`` (when its signature can be read)."""
-    try:
-        signature = inspect.signature(func)
-    except (TypeError, ValueError):     # builtins and ufuncs without a readable signature: called as they are
-        return
-    try:
-        signature.bind(0.0)
-    except TypeError:
-        raise TypeError(f"{name} must be a callable of one argument psi, got {_v._describe(func)} with signature "
-                        f"{signature}") from None
 
 
 class Coefficients(NamedTuple):
@@ -123,7 +109,7 @@ class PeriodicSystem:
         self._period = _v.bounded(period, "period", 1e-9, 1e9)
         for name, value in raw.items():
             if callable(value):
-                _one_argument(value, name)
+                _v.accepts(value, name, 1)
         present = {name: value for name, value in raw.items() if value is not None or name != "forcing"}
         first = {name: self._probe(value, name, 0.0) for name, value in present.items()}
         n = None
@@ -277,7 +263,7 @@ class PeriodicSystem:
         if not callable(coefficients):
             raise TypeError(f"coefficients must be callable as coefficients(psi) -> (M, C, K, F), "
                             f"got {_v._describe(coefficients)}")
-        _one_argument(coefficients, "coefficients")
+        _v.accepts(coefficients, "coefficients", 1)
         vectorized = _v.boolean(vectorized, "vectorized")
         memo = {}
 

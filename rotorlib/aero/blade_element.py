@@ -198,6 +198,8 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
                                      cyclic_sin=cyclic_sin)
     if flap is not None and not callable(flap):
         raise TypeError(f"flap must be callable as flap(psi, derivative), or None; got {flap!r}")
+    if flap is not None:
+        _v.accepts(flap, "flap", 2, "psi, derivative")
     x, w = np.polynomial.legendre.leggauss(n_radial)
     r = cut + 0.5 * (1 - cut) * (x + 1)
     w = 0.5 * (1 - cut) * w

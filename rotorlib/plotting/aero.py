@@ -49,6 +49,7 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     """
     if not callable(func):
         raise TypeError(f"func must be callable as func(r, psi), got {_describe(func)}")
+    _v.accepts(func, "func", 2, "r, psi")
     _text(title, "title")
     _text(label, "label")
     levels = _levels(levels)

@@ -51,14 +51,20 @@ def time_element_explorer(fig, *, n_nodes, n_elements=1, n_harmonics=3, nodes="e
 
     n_harmonics = _v.bounded_int(n_harmonics, "n_harmonics", 1, 10)
     system, exact = _book_example(n_harmonics)
+    psi = np.linspace(0.0, 2 * np.pi, 721)
     with warnings.catch_warnings(record=True) as caught:   # shown in the title rather than as a log line
         warnings.simplefilter("always", ResolutionWarning)
-        response = periodic_response(system, n_elements=n_elements, n_nodes=n_nodes, nodes=nodes)
+        try:
+            response = periodic_response(system, n_elements=n_elements, n_nodes=n_nodes, nodes=nodes)
+        except ValueError:      # the elements cannot follow the response: the library returns no answer to draw
+            response = None
+    head = f"{n_elements} × {n_nodes} {nodes} nodes, N = {n_harmonics}"
+    if response is None:
+        return plotting.time_element_frame(fig, psi, exact(psi), None, None, None,
+                                           title=f"{head}: refused (elements too long)")
     coarse = any(issubclass(w.category, ResolutionWarning) for w in caught)
-    psi = np.linspace(0.0, 2 * np.pi, 721)
     approximate = response.evaluate(psi)
     error = float(np.max(np.abs(approximate - exact(psi))))
-    title = (f"{n_elements} × {n_nodes} {nodes} nodes, N = {n_harmonics}: error {error:.1e}"
-             + (" (elements too long)" if coarse else ""))
+    title = f"{head}: error {error:.1e}" + (" (elements too long)" if coarse else "")
     return plotting.time_element_frame(fig, psi, exact(psi), approximate, response.psi, response.displacement[0],
                                        title=title)

@@ -177,7 +177,9 @@ def mutations(entry):
         elif callable(value):
             # (a callback's own exception propagates unchanged, so it is not a case here)
             cases += [("returns-nan", lambda *a, **k: math.nan), ("returns-text", lambda *a, **k: "x"),
-                      ("returns-empty", lambda *a, **k: np.array([])), ("text", "f")]
+                      ("returns-empty", lambda *a, **k: np.array([])), ("text", "f"),
+                      ("returns-ragged", lambda *a, **k: [[1.0, 2.0], [3.0]]),
+                      ("no-arguments", lambda: 1.0), ("three-arguments", lambda a, b, c: 1.0)]
         else:   # an object argument: a beam, a forcing, an inflow, a result
             cases += [("text", "x"), ("number", 1.5), ("list", [value])]
         out.extend((name, label, bad) for label, bad in cases)
