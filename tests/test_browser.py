@@ -134,8 +134,10 @@ def page(browser, site):
 
 
 def _open(page, site, path):
-    page.goto(site + path, wait_until="load")
-    page.wait_for_load_state("networkidle")
+    # Wait for what the checks read (scripts and images loaded, MathJax done), not for the network to go quiet:
+    # "networkidle" wants 500 ms without a request, which a loaded machine's slow page can miss for 30 s.
+    page.goto(site + path, wait_until="load", timeout=60000)
+    page.wait_for_function("() => Array.from(document.images).every(img => img.complete)", timeout=30000)
     # wait until MathJax has finished typesetting the page (Sphinx loads it only where there is math)
     if page.locator("script[src*='mathjax']").count():
         page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=15000)
