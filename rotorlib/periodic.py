@@ -12,8 +12,13 @@ later chapters (time finite elements, Floquet stability) takes one.
 
 Each coefficient is a number (one degree of freedom), an (n, n) array (a
 length-n vector for F), or a callable of a scalar ψ returning one of those.
-Shapes are checked once, at construction, by evaluating each callable at one
-azimuth; every later evaluation is checked for shape and finiteness too.
+What every solver relies on is checked once, here, at construction: callables
+of one argument returning real, finite arrays of one shape; coefficients that
+repeat with the period (at 32 azimuths ψ, ``|f(ψ + T) − f(ψ)|`` within 1e-8 of
+``max|f|``); and a mass that is nonsingular over the whole period (its
+determinant's sign at the samples, and a bounded search for the smallest
+singular value near the two worst samples). Every later evaluation is checked
+for shape and finiteness too, and its errors name the system.
 
 .. rubric:: References
 
@@ -85,6 +90,15 @@ class PeriodicSystem:
     period : float, optional
         T > 0 (2π for one rotor revolution).
 
+    Raises
+    ------
+    TypeError
+        For a coefficient that is not a number, an array or a callable of one argument, or a callable that
+        returns something other than real numbers (text, None, a ragged list).
+    ValueError
+        For wrong shapes, non-finite values, coefficients that are not periodic with ``period``, and a mass
+        that is singular anywhere in the period (the message names the coefficient and the azimuth).
+
     Examples
     --------
     >>> sys = PeriodicSystem(1.0, 2.0, 3.0, lambda psi: np.sin(psi))
@@ -137,8 +151,8 @@ class PeriodicSystem:
                               for name, value in raw.items()}
         self._shapes = {name: np.shape(v) for name, v in first.items()}
         m0 = self._matrix("mass", 0.0)
-        self._mass_scale = float(np.linalg.svd(m0, compute_uv=False)[0])
         sv = np.linalg.svd(m0, compute_uv=False)
+        self._mass_scale = float(sv[0])
         if not sv[-1] > MASS_RCOND * sv[0]:
             raise ValueError(f"mass must be nonsingular: at psi = 0 its smallest singular value is {sv[-1]:.3g}, "
                              f"{sv[-1] / sv[0] if sv[0] else 0.0:.3g} of its largest (a condition number above "

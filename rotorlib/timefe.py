@@ -306,8 +306,8 @@ PERIODIC_REFUSE, PERIODIC_WARN = 0.5, 1e-6
 
 
 def _resolution(system, psi, h, p):
-    """(h |s| / degree, elements needed for h |s| <= RESOLUTION * degree), s the fastest eigenvalue of the state
-    matrix on a subsample of the quadrature times ``psi``."""
+    """(h |s| / degree, the elements h |s| <= RESOLUTION * degree needs, |s|): s the fastest eigenvalue of the
+    state matrix on a subsample of the quadrature times ``psi``."""
     sample = psi[:: max(1, psi.size // 64)]                   # a subsample of the quadrature points is enough
     fastest = float(np.max(np.abs(np.linalg.eigvals(system.state_matrix(sample)))))
     ratio = float(np.max(h)) * fastest / (p - 1)
