@@ -36,6 +36,8 @@ __all__ = [
     "positive",
     "positive_int",
     "real_array",
+    "repeats",
+    "spread_fractions",
     "symmetric_matrix",
     "unit_interval",
 ]
@@ -291,6 +293,25 @@ def accepts(func, name, n_args, arguments="psi"):
     except TypeError:
         raise TypeError(f"{name} must be a callable of {n_args} argument{'s' if n_args != 1 else ''} "
                         f"({arguments}), got {_describe(func)} with signature {signature}") from None
+
+
+def spread_fractions(count):
+    """``count`` fractions of [0, 1) by the golden ratio, 0 first: sample points never all on a harmonic's zeros."""
+    return np.mod(0.6180339887498949 * np.arange(count), 1.0)
+
+
+def repeats(label, psi, here, there, period, rtol):
+    """Refuse values ``here`` at ``psi`` (a leading axis over the points) and ``there`` at ``psi + period`` that
+    differ by more than ``rtol`` of their largest entry: ``label`` is not periodic with ``period``."""
+    here, there = np.asarray(here), np.asarray(there)
+    scale = max(float(np.max(np.abs(here))), float(np.max(np.abs(there))))
+    gap = np.abs(there - here).reshape(len(psi), -1).max(axis=1)
+    worst = int(np.argmax(gap))
+    if gap[worst] > rtol * scale:
+        raise ValueError(f"{label} is not periodic with period = {period:g}: its values at psi = {psi[worst]:.6g} and "
+                         f"psi + period differ by {gap[worst]:.3g}, {gap[worst] / scale:.2g} of its largest entry (at "
+                         f"most {rtol:g} is accepted); give the period of the coefficients (2π for a rotor's "
+                         "once-per-revolution terms)")
 
 
 def harmonics(value, name="harmonics", *, most=1000):

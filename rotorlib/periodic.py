@@ -51,9 +51,8 @@ PERIODICITY_RTOL = 1e-8
 #: number above 1e12: M⁻¹K and M⁻¹C would keep fewer than four significant digits).
 MASS_RCOND = 1e-12
 _NAMES = ("mass", "damping", "stiffness", "forcing")
-# Fractions of the period where the coefficients are checked: a golden-ratio sequence (never all on the zeros of
-# a harmonic) and 0.
-_CHECK_AZIMUTHS = np.mod(0.6180339887498949 * np.arange(32), 1.0)
+# Fractions of the period where the coefficients are checked.
+_CHECK_AZIMUTHS = _v.spread_fractions(32)
 
 
 class Coefficients(NamedTuple):
@@ -169,17 +168,8 @@ class PeriodicSystem:
         base = period * _CHECK_AZIMUTHS
         here, there = self.at(base), self.at(base + period)
         for name, a, b in zip(_NAMES, here, there, strict=True):
-            if not callable(self._coefficients[name]):
-                continue
-            scale = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))))
-            gap = np.abs(b - a).reshape(base.size, -1).max(axis=1)
-            worst = int(np.argmax(gap))
-            if gap[worst] > PERIODICITY_RTOL * scale:
-                raise ValueError(
-                    f"{self._labels[name]} is not periodic with period = {period:g}: its values at psi = "
-                    f"{base[worst]:.6g} and psi + period differ by {gap[worst]:.3g}, {gap[worst] / scale:.2g} of its "
-                    f"largest entry (at most {PERIODICITY_RTOL:g} is accepted); give the period of the coefficients "
-                    "(2π for a rotor's once-per-revolution terms)")
+            if callable(self._coefficients[name]):
+                _v.repeats(self._labels[name], base, a, b, period, PERIODICITY_RTOL)
         if callable(self._coefficients["mass"]):
             self._check_mass(base, here.mass)
 

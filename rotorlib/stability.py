@@ -233,17 +233,11 @@ def _resolve(system, period):
 def _check_periodic(func, period):
     """Refuse a callable A(ψ) that does not repeat with ``period`` (as :class:`~rotorlib.periodic.PeriodicSystem`
     does for its coefficients, to the same relative tolerance, on fewer samples: a callable is called per point)."""
-    base = period * np.mod(0.6180339887498949 * np.arange(8), 1.0)
+    base = period * _v.spread_fractions(8)
     shape = _call_matrix(func, 0.0, "system", "psi").shape
-    here = np.array([_call_matrix(func, float(p), "system", "psi", shape) for p in base])
+    here = [_call_matrix(func, float(p), "system", "psi", shape) for p in base]
     there = [_call_matrix(func, float(p + period), "system", "psi", shape) for p in base]
-    gap = np.abs(np.array(there) - here).reshape(base.size, -1).max(axis=1)
-    scale = float(np.max(np.abs(here)))
-    worst = int(np.argmax(gap))
-    if gap[worst] > PERIODICITY_RTOL * scale:
-        raise ValueError(f"system(psi) is not periodic with period = {period:g}: A at psi = {base[worst]:.6g} and at "
-                         f"psi + period differ by {gap[worst]:.3g}, {gap[worst] / scale:.2g} of its largest entry (at "
-                         f"most {PERIODICITY_RTOL:g} is accepted)")
+    _v.repeats("system(psi)", base, here, there, period, PERIODICITY_RTOL)
 
 
 def _evaluate(func, points, vectorised, n):

@@ -457,7 +457,7 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     n_elements = _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
     n_nodes, nodes = _check_nodes(n_nodes, nodes)
     _check_size(n_elements, n_nodes, system.n_dof)
-    response, (ratio, needed, fastest) = _periodic(system, n_elements, n_nodes, nodes, resolution=True)
+    response, (ratio, needed, fastest), rcond = _periodic(system, n_elements, n_nodes, nodes, resolution=True)
     if ratio <= RESOLUTION:
         return response[0]
     # The free-motion rule is about transients, which a periodic response lacks: a stiff mode driven
@@ -468,7 +468,8 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
         warnings.warn(_too_long(ratio, needed, fastest, n_nodes) + " (not checked against a finer mesh: it would "
                       "exceed the size limits)", ResolutionWarning, stacklevel=2)
         return response[0]
-    fine = _periodic(system, finer, n_nodes, nodes)[0]
+    # the Floquet test of resonance depends on the system alone: not run again if the first solve ran it
+    fine = _periodic(system, finer, n_nodes, nodes, check_resonance=rcond >= RCOND_SUSPECT)[0]
     coarse = response[0]
     size = float(np.max(np.abs(fine.displacement)))
     change = float(np.max(np.abs(coarse.displacement - np.asarray(fine.evaluate(coarse.psi)).reshape(
@@ -482,14 +483,15 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
     return coarse
 
 
-def _periodic(system, n_elements, n_nodes, nodes, loads=(), *, resolution=False):
+def _periodic(system, n_elements, n_nodes, nodes, loads=(), *, resolution=False, check_resonance=True):
     """Periodic responses of the checked ``system`` to its own forcing and to each of ``loads``, with one
     factorization: each load is a callable ``load(psi) -> (m, n)`` of a 1-D array of azimuths. With
-    ``resolution``, also the free-motion measure of :func:`_resolution`.
+    ``resolution``, also the free-motion measure of :func:`_resolution` and the matrix's reciprocal condition.
 
     A singular periodic problem is refused at any mesh: by the condition estimate of the time-element matrix,
     and, where that is suspicious but not conclusive (a coarse mesh moves a multiplier off 1 by its phase
-    error), by the Floquet multipliers of the homogeneous system."""
+    error), by the Floquet multipliers of the homogeneous system (unless ``check_resonance`` is false: the
+    caller has run that test on this system already)."""
     n, p = system.n_dof, n_nodes
     element = _element(n_nodes, nodes)
     edges = np.linspace(0.0, system.period, n_elements + 1)
@@ -506,12 +508,12 @@ def _periodic(system, n_elements, n_nodes, nodes, loads=(), *, resolution=False)
     matrix = sp.coo_matrix((big.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size)).tocsr()
     vectors = np.stack([np.bincount(dof.ravel(), weights=b.ravel(), minlength=size) for b in rhs], axis=1)
     states, rcond = _solve(matrix, vectors, "periodic", n_nodes, nodes)
-    if rcond < RCOND_SUSPECT:
+    if check_resonance and rcond < RCOND_SUSPECT:
         _refuse_resonance(system, rcond)
     states = states.reshape(distinct, 2 * n, len(rhs))
     states = np.concatenate([states, states[:1]])
     out = [_result(system, edges, element, states[:, :, k], nodes=nodes, periodic=True) for k in range(len(rhs))]
-    return (out, measure) if resolution else out
+    return (out, measure, rcond) if resolution else out
 
 
 def _refuse_resonance(system, rcond):
@@ -551,10 +553,12 @@ def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, node
     nodal error falls as :math:`h^{p-1}` (p = ``n_nodes``): the test space is the
     trial space vanishing at each element's start.
 
-    An element of degree d follows the free motion :math:`e^{s\psi}` while
-    :math:`h|s| \le d`; beyond :math:`h|s| = 1.5d` the march's error is of order
-    one (measured on :math:`q'' + q = 0`), so such a mesh is refused with the number
-    of elements needed, and the band between gives a :class:`ResolutionWarning`.
+    The elements must follow the system's fastest free motion :math:`e^{s\psi}`:
+    one element is run on :math:`q'' + q = 0` over :math:`h|s|`, and its error,
+    times the number of elements, estimates the march's (within a factor of ~2
+    of marches measured over 20 elements). An estimate above 0.5 of the motion's
+    size is refused with the number of elements that keeps :math:`h|s| \le` the
+    degree; one above 1e-3 gives a :class:`ResolutionWarning`.
 
     Parameters
     ----------
@@ -580,14 +584,14 @@ def initial_value_response(system, *, q0, v0, t_end, n_elements, n_nodes=6, node
     ------
     ValueError
         If the elements are too long for the system's fastest free motion
-        (h|s| > 1.5 d; the message gives the elements needed), if an element's
+        (estimated error above 0.5; the message gives the elements needed), if an element's
         system is singular, if the response leaves the float range (an unstable
         system over a long time), and for bad arguments.
 
     Warns
     -----
     ResolutionWarning
-        When d < h|s| <= 1.5 d: the answer is degraded.
+        When that estimated error lies between 1e-3 and 0.5: the answer is degraded.
 
     References
     ----------

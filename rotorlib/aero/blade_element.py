@@ -196,9 +196,9 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
     n_azimuth = _v.bounded_int(n_azimuth, "n_azimuth", 1, 2000)
     theta0, tw, t1c, t1s = _v.angles(collective=collective, twist=twist, cyclic_cos=cyclic_cos,
                                      cyclic_sin=cyclic_sin)
-    if flap is not None and not callable(flap):
-        raise TypeError(f"flap must be callable as flap(psi, derivative), or None; got {flap!r}")
     if flap is not None:
+        if not callable(flap):
+            raise TypeError(f"flap must be callable as flap(psi, derivative), or None; got {flap!r}")
         _v.accepts(flap, "flap", 2, "psi, derivative")
     x, w = np.polynomial.legendre.leggauss(n_radial)
     r = cut + 0.5 * (1 - cut) * (x + 1)
