@@ -43,7 +43,7 @@ __all__ = [
 ]
 
 
-def _describe(value):
+def describe(value):
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
 
@@ -59,18 +59,18 @@ def as_float_array(value, name):
         If any entry is NaN or infinite.
     """
     if isinstance(value, (str, bytes)) or value is None:
-        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}")
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {describe(value)}")
     try:
         array = np.asarray(value)
     except (TypeError, ValueError) as exc:  # ragged nested lists
-        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}") from exc
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {describe(value)}") from exc
     if array.dtype == bool or not (np.issubdtype(array.dtype, np.integer) or np.issubdtype(array.dtype, np.floating)):
         raise TypeError(
-            f"{name} must be a real number or an array of real numbers, got {_describe(value)} (dtype {array.dtype})"
+            f"{name} must be a real number or an array of real numbers, got {describe(value)} (dtype {array.dtype})"
         )
     array = array.astype(float, copy=False)
     if not np.isfinite(array).all():
-        raise ValueError(f"{name} must be finite (no NaN or infinity), got {_describe(value)}")
+        raise ValueError(f"{name} must be finite (no NaN or infinity), got {describe(value)}")
     return array
 
 
@@ -80,7 +80,7 @@ def finite_scalar(value, name):
         if isinstance(value, np.ndarray) and value.ndim == 0 and not isinstance(value.item(), bool):
             value = value.item()
         else:
-            raise TypeError(f"{name} must be a real scalar, got {_describe(value)}")
+            raise TypeError(f"{name} must be a real scalar, got {describe(value)}")
     value = float(value)
     if not np.isfinite(value):
         raise ValueError(f"{name} must be finite (no NaN or infinity), got {value!r}")
@@ -96,7 +96,7 @@ def positive(value, name):
     """Finite scalar or array with every entry > 0."""
     array = _scalar_or_array(value, name)
     if np.any(np.asarray(array) <= 0):
-        raise ValueError(f"{name} must be positive, got {_describe(value)}")
+        raise ValueError(f"{name} must be positive, got {describe(value)}")
     return array
 
 
@@ -104,7 +104,7 @@ def nonnegative(value, name):
     """Finite scalar or array with every entry >= 0."""
     array = _scalar_or_array(value, name)
     if np.any(np.asarray(array) < 0):
-        raise ValueError(f"{name} must be non-negative, got {_describe(value)}")
+        raise ValueError(f"{name} must be non-negative, got {describe(value)}")
     return array
 
 
@@ -127,7 +127,7 @@ def broadcast_shape(**arrays):
 def positive_int(value, name):
     """A positive Python int; bools and floats are refused."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-        raise ValueError(f"{name} must be a positive integer, got {_describe(value)}")
+        raise ValueError(f"{name} must be a positive integer, got {describe(value)}")
     return int(value)
 
 
@@ -157,7 +157,7 @@ def unit_interval(value, name):
     """Finite scalar or array with every entry in [0, 1] (a position over the span or radius)."""
     array = _scalar_or_array(value, name)
     if np.any(np.asarray(array) < 0) or np.any(np.asarray(array) > 1):
-        raise ValueError(f"{name} must lie in [0, 1], got {_describe(value)}")
+        raise ValueError(f"{name} must lie in [0, 1], got {describe(value)}")
     return array
 
 
@@ -202,14 +202,14 @@ def real_array(value, name):
         If ``value`` is not real-numeric (strings, complex numbers, None, objects, ragged lists).
     """
     if isinstance(value, (str, bytes)) or value is None:
-        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}")
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {describe(value)}")
     try:
         array = np.asarray(value)
     except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be a real number or an array of real numbers, got {_describe(value)}") from exc
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {describe(value)}") from exc
     if array.dtype == bool or not (np.issubdtype(array.dtype, np.integer) or np.issubdtype(array.dtype, np.floating)):
         raise TypeError(
-            f"{name} must be a real number or an array of real numbers, got {_describe(value)} (dtype {array.dtype})"
+            f"{name} must be a real number or an array of real numbers, got {describe(value)} (dtype {array.dtype})"
         )
     return array.astype(float, copy=False)
 
@@ -217,14 +217,14 @@ def real_array(value, name):
 def boolean(value, name):
     """A flag: ``True`` or ``False`` (numpy bools too); strings, numbers and None are refused."""
     if not isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{name} must be True or False, got {_describe(value)}")
+        raise TypeError(f"{name} must be True or False, got {describe(value)}")
     return bool(value)
 
 
 def bounded_int(value, name, low, high, *, why=""):
     """An int in [low, high]; bools and floats are refused and the message gives the range."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be an integer in [{low}, {high}], got {_describe(value)}")
+        raise TypeError(f"{name} must be an integer in [{low}, {high}], got {describe(value)}")
     if not low <= value <= high:
         reason = f" ({why})" if why else ""
         raise ValueError(f"{name} must be an integer in [{low}, {high}]{reason}, got {value!r}")
@@ -235,7 +235,7 @@ def bounded_array(value, name, low, high):
     """A finite scalar or array with every entry in [low, high]."""
     array = _scalar_or_array(value, name)
     if np.any(np.asarray(array) < low) or np.any(np.asarray(array) > high):
-        raise ValueError(f"{name} must lie in [{low:g}, {high:g}], got {_describe(value)}")
+        raise ValueError(f"{name} must lie in [{low:g}, {high:g}], got {describe(value)}")
     return array
 
 
@@ -244,7 +244,7 @@ def callback_values(values, name, shape):
     try:
         array = np.asarray(values, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must return real numbers, got {_describe(values)}") from exc
+        raise TypeError(f"{name} must return real numbers, got {describe(values)}") from exc
     if array.shape != tuple(shape):
         try:
             array = np.broadcast_to(array, shape)
@@ -263,7 +263,7 @@ def angles(**named):
 def choice(value, name, options):
     """One of ``options`` (strings); the message lists them."""
     if not isinstance(value, str) or value not in options:
-        raise ValueError(f"{name} must be one of {', '.join(repr(o) for o in options)}; got {_describe(value)}")
+        raise ValueError(f"{name} must be one of {', '.join(repr(o) for o in options)}; got {describe(value)}")
     return value
 
 
@@ -292,7 +292,7 @@ def accepts(func, name, n_args, arguments="psi"):
         signature.bind(*([0.0] * n_args))
     except TypeError:
         raise TypeError(f"{name} must be a callable of {n_args} argument{'s' if n_args != 1 else ''} "
-                        f"({arguments}), got {_describe(func)} with signature {signature}") from None
+                        f"({arguments}), got {describe(func)} with signature {signature}") from None
 
 
 def spread_fractions(count):
@@ -330,7 +330,7 @@ def harmonics(value, name="harmonics", *, most=1000):
     if array.size > most:
         raise ValueError(f"{name} must hold at most {most} harmonics, got {array.size}")
     if np.any(array != np.round(array)) or np.any(array < 1) or np.any(array > most):
-        raise ValueError(f"{name} must be integers from 1 to {most}, got {_describe(value)}")
+        raise ValueError(f"{name} must be integers from 1 to {most}, got {describe(value)}")
     return [int(n) for n in array]
 
 

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._validation import _describe
+from ._validation import describe
 
 __all__ = ["Claim", "ClaimFailed", "check", "confirm", "load"]
 
@@ -91,7 +91,7 @@ class Claim:
 
 def _text(value, name, *, required=True):
     if not isinstance(value, str):
-        raise TypeError(f"{name} must be a string, got {_describe(value)}")
+        raise TypeError(f"{name} must be a string, got {describe(value)}")
     if required and not value.strip():
         raise ValueError(f"{name} must not be empty")
     return " ".join(value.split())
@@ -156,23 +156,23 @@ def check(quantity, achieved, tolerance, *, reference, why="", at_least=False):
     reference = _text(reference, "reference")
     why = _text(why, "why", required=False)
     if not isinstance(at_least, (bool, np.bool_)):
-        raise TypeError(f"at_least must be True or False, got {_describe(at_least)}")
+        raise TypeError(f"at_least must be True or False, got {describe(at_least)}")
     if isinstance(tolerance, bool) or not isinstance(tolerance, Real):
-        raise TypeError(f"tolerance must be a real number, got {_describe(tolerance)}")
+        raise TypeError(f"tolerance must be a real number, got {describe(tolerance)}")
     tolerance = float(tolerance)
     if not (math.isfinite(tolerance) and tolerance > 0):
         raise ValueError(f"tolerance must be positive and finite, got {tolerance!r}")
     if isinstance(achieved, (bool, np.bool_, str, bytes)):
-        raise TypeError(f"achieved must be a number or an array of numbers, got {_describe(achieved)} "
+        raise TypeError(f"achieved must be a number or an array of numbers, got {describe(achieved)} "
                         "(a statement that holds or not is a claim for confirm)")
     try:
         values = np.asarray(achieved, dtype=float)
     except (TypeError, ValueError):
-        raise TypeError(f"achieved must be a number or an array of numbers, got {_describe(achieved)}") from None
+        raise TypeError(f"achieved must be a number or an array of numbers, got {describe(achieved)}") from None
     if values.size == 0:
         raise ValueError("achieved must hold at least one value, got an empty array")
     if not np.all(np.isfinite(values)):
-        raise ValueError(f"achieved must be finite, got {_describe(achieved)}: a NaN or an infinity is not a result")
+        raise ValueError(f"achieved must be finite, got {describe(achieved)}: a NaN or an infinity is not a result")
     value = float(np.min(values) if at_least else np.max(np.abs(values)))
     claim = Claim(os.environ.get(PAGE_VARIABLE, ""), quantity, reference, value, tolerance, why, bool(at_least))
     bound = f"required at least {_number(tolerance)}" if at_least else f"allowed {tolerance:.2g}"
@@ -214,7 +214,7 @@ def confirm(statement, holds, *, reference, why=""):
     reference = _text(reference, "reference")
     why = _text(why, "why", required=False)
     if not isinstance(holds, (bool, np.bool_)):
-        raise TypeError(f"holds must be True or False, got {_describe(holds)}")
+        raise TypeError(f"holds must be True or False, got {describe(holds)}")
     print(f"{statement}, as {reference}: {'yes' if holds else 'NO'}{' (' + why + ')' if why else ''}")
     if not holds:
         raise ClaimFailed(f"{statement}: does not hold (holds is False; reference: {reference})")
@@ -235,7 +235,7 @@ def load(directory):
         Empty when the folder does not exist.
     """
     if not isinstance(directory, (str, os.PathLike)):
-        raise TypeError(f"directory must be a path, got {_describe(directory)}")
+        raise TypeError(f"directory must be a path, got {describe(directory)}")
     folder = Path(directory)
     if folder.exists() and not folder.is_dir():
         raise ValueError(f"directory must be a folder, got the file {str(folder)!r}")

@@ -90,12 +90,12 @@ class Rotor:
         for name, value in checks.items():
             object.__setattr__(self, name, value)
         if not isinstance(self.name, str):
-            raise TypeError(f"name must be a str, got {_v._describe(self.name)}")
+            raise TypeError(f"name must be a str, got {_v.describe(self.name)}")
         for name in ("flexural_stiffness", "mass_per_length"):
             value = getattr(self, name)
             if not callable(value) and np.ndim(value) != 0:
                 raise TypeError(f"{name} must be a number or a callable of ξ (the position along the blade), got "
-                                f"{_v._describe(value)}")
+                                f"{_v.describe(value)}")
         if isinstance(self.root, str):
             object.__setattr__(self, "root", str(self.root))
         self.blade()   # validates root, flexural_stiffness and mass_per_length by building the blade once
@@ -307,7 +307,7 @@ class RotorDimensions:
         for label in ("name", "source"):
             value = getattr(self, label)
             if not isinstance(value, str):
-                raise TypeError(f"{label} must be a str, got {_v._describe(value)}")
+                raise TypeError(f"{label} must be a str, got {_v.describe(value)}")
         if not self.source.strip():
             raise ValueError("source must say where the numbers come from, got an empty string")
         checks = {

@@ -210,7 +210,7 @@ class PeriodicSystem:
             array = None
         if array is None or array.dtype.kind not in "iuf":
             raise TypeError(f"{label} must return real numbers (a number, a square array, or a vector for "
-                            f"forcing), got {_v._describe(out)} at psi = {psi}")
+                            f"forcing), got {_v.describe(out)} at psi = {psi}")
         array = array.astype(float)
         if not np.isfinite(array).all():
             raise ValueError(f"{label} returned a value that is not finite at psi = {psi}")
@@ -266,7 +266,7 @@ class PeriodicSystem:
         """
         if not callable(coefficients):
             raise TypeError(f"coefficients must be callable as coefficients(psi) -> (M, C, K, F), "
-                            f"got {_v._describe(coefficients)}")
+                            f"got {_v.describe(coefficients)}")
         _v.accepts(coefficients, "coefficients", 1)
         vectorized = _v.boolean(vectorized, "vectorized")
         memo = {}
@@ -274,7 +274,7 @@ class PeriodicSystem:
         def four(out, where):
             if not isinstance(out, (tuple, list)) or len(out) != 4:
                 raise ValueError(f"coefficients(psi) must return four values (M, C, K, F), got "
-                                 f"{_v._describe(out)} at psi = {where}")
+                                 f"{_v.describe(out)} at psi = {where}")
             return out
 
         def single(psi):
@@ -541,7 +541,7 @@ def harmonic_balance(system, n_harmonics=12):
     (0.5, True)
     """
     if not isinstance(system, PeriodicSystem):
-        raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem, got {_v._describe(system)}")
+        raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem, got {_v.describe(system)}")
     n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, MAX_HARMONICS)
     n, period = system.n_dof, system.period
     size = n * (2 * n_h + 1)

@@ -150,7 +150,7 @@ def _check_rotor(rotor):
     from .examples import Rotor
 
     if not isinstance(rotor, Rotor):
-        raise TypeError(f"rotor must be a rotorlib.examples.Rotor (e.g. hingeless_rotor()), got {_v._describe(rotor)}")
+        raise TypeError(f"rotor must be a rotorlib.examples.Rotor (e.g. hingeless_rotor()), got {_v.describe(rotor)}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -380,7 +380,7 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
     _check_rotor(rotor)
     if not isinstance(case, FlightCase):
         raise TypeError(f"case must be a rotorlib.examples.FlightCase (e.g. book_flight_cases()[0]), got "
-                        f"{_v._describe(case)}")
+                        f"{_v.describe(case)}")
     inflow = _v.choice(inflow, "inflow", INFLOWS)
     linear_model = _v.choice(linear_model, "linear_model", tuple(m for m in INFLOW_MODELS if m != "uniform"))
     if inflow == "uniform" and linear_model != "drees":
@@ -876,7 +876,7 @@ def root_loads(response):
     """
     if not isinstance(response, ForwardFlightResponse):
         raise TypeError(f"response must be a ForwardFlightResponse (from forward_flight_response), got "
-                        f"{_v._describe(response)}")
+                        f"{_v.describe(response)}")
     # a record whose fields were replaced by hand fails inside the summation: say so, naming the argument
     try:
         m = LOAD_POINTS_PER_BLADE * _v.positive_int(response.rotor.n_blades, "n_blades")

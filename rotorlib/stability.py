@@ -148,7 +148,7 @@ def _call_matrix(build, arg, name, what, shape=None):
     try:
         out = np.asarray(raw)
     except ValueError as exc:   # a ragged nested list
-        raise TypeError(f"{name} must return a real square matrix, got {_v._describe(raw)} at {what} = "
+        raise TypeError(f"{name} must return a real square matrix, got {_v.describe(raw)} at {what} = "
                         f"{float(arg):g}") from exc
     if out.dtype == object or not (np.issubdtype(out.dtype, np.integer) or np.issubdtype(out.dtype, np.floating)):
         raise TypeError(f"{name} must return a real square matrix, got dtype {out.dtype} at {what} = {arg:g}")
@@ -195,7 +195,7 @@ def root_locus(build, parameter_values):
     (3, 2)
     """
     if not callable(build):
-        raise TypeError(f"build must be callable (p -> state matrix), got {_v._describe(build)}")
+        raise TypeError(f"build must be callable (p -> state matrix), got {_v.describe(build)}")
     values = _v.as_float_array(parameter_values, "parameter_values")
     if values.ndim == 0:
         values = values.reshape(1)
@@ -222,7 +222,7 @@ def _resolve(system, period):
         return system.state_matrix, system.period, True
     if not callable(system):
         raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem or a callable psi -> A(psi), "
-                        f"got {_v._describe(system)}")
+                        f"got {_v.describe(system)}")
     if period is None:
         raise ValueError("period must be given when system is a callable psi -> A(psi)")
     period = _v.bounded(period, "period", 1e-9, 1e9)
@@ -487,12 +487,12 @@ def _largest_modulus(analyse, p):
     except (TypeError, ValueError, RuntimeError) as exc:
         raise _rewrapped(exc, f"analyse failed at p = {p:g}: {exc}") from exc
     if not isinstance(result, FloquetResult):
-        raise TypeError(f"analyse(p) must return a FloquetResult (from floquet), got {_v._describe(result)} "
+        raise TypeError(f"analyse(p) must return a FloquetResult (from floquet), got {_v.describe(result)} "
                         f"at p = {p:g}")
     moduli = np.abs(np.asarray(result.multipliers))
     if moduli.size == 0 or not np.all(np.isfinite(moduli)):
         raise ValueError(f"analyse(p) returned multipliers that are not all finite at p = {p:g} "
-                         f"({_v._describe(result.multipliers)}): stability cannot be read from them")
+                         f"({_v.describe(result.multipliers)}): stability cannot be read from them")
     return float(np.max(moduli)), result
 
 
@@ -528,7 +528,7 @@ def instability_onset(analyse, start, stop, *, step=None, xtol=1e-10):
     1.0
     """
     if not callable(analyse):
-        raise TypeError(f"analyse must be callable (p -> FloquetResult), got {_v._describe(analyse)}")
+        raise TypeError(f"analyse must be callable (p -> FloquetResult), got {_v.describe(analyse)}")
     start, stop = _v.finite_scalar(start, "start"), _v.finite_scalar(stop, "stop")
     if not start < stop:
         raise ValueError(f"start must be below stop, got start = {start!r}, stop = {stop!r}")

@@ -227,7 +227,7 @@ def shape_functions(psi, *, n_nodes, nodes="lobatto", start=0.0, end=2 * np.pi, 
 # ---- element matrices ------------------------------------------------------------------------------------
 def _check_system(system):
     if not isinstance(system, PeriodicSystem):
-        raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem, got {_v._describe(system)}")
+        raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem, got {_v.describe(system)}")
     return system
 
 

@@ -4,7 +4,7 @@ import numpy as np
 from cycler import cycler
 
 from .. import _validation as _v
-from .._validation import _describe
+from .._validation import describe
 
 __all__ = ["PALETTE", "STYLE", "style"]
 
@@ -44,7 +44,7 @@ def _axes(ax, *, polar=False):
 
         _, ax = plt.subplots(subplot_kw={"projection": "polar"} if polar else None)
     if not isinstance(ax, Axes):
-        raise TypeError(f"ax must be a matplotlib Axes (or None for a new figure), got {_describe(ax)}")
+        raise TypeError(f"ax must be a matplotlib Axes (or None for a new figure), got {describe(ax)}")
     if polar and ax.name != "polar":
         raise ValueError(f"ax must be a polar Axes (subplot_kw={{'projection': 'polar'}}), got a {ax.name!r} Axes")
     return ax
@@ -60,7 +60,7 @@ def _pair(ax, *, figsize=(11.0, 3.8)):
         _, ax = plt.subplots(1, 2, figsize=figsize)
     if isinstance(ax, Axes) or len(np.shape(ax)) != 1 or np.size(ax) != 2 or not all(
             isinstance(a, Axes) for a in ax):
-        raise TypeError(f"ax must be a pair of matplotlib Axes (or None for a new figure), got {_describe(ax)}")
+        raise TypeError(f"ax must be a pair of matplotlib Axes (or None for a new figure), got {describe(ax)}")
     return ax[0], ax[1]
 
 
@@ -69,7 +69,7 @@ def _figure(fig):
     from matplotlib.figure import FigureBase
 
     if not isinstance(fig, FigureBase):
-        raise TypeError(f"fig must be a matplotlib Figure, got {_describe(fig)}")
+        raise TypeError(f"fig must be a matplotlib Figure, got {describe(fig)}")
     return fig
 
 
@@ -97,13 +97,13 @@ def _signed(value):
 def _text(value, name):
     """A title or label: a str (or None for none)."""
     if value is not None and not isinstance(value, str):
-        raise TypeError(f"{name} must be a string or None, got {_describe(value)}")
+        raise TypeError(f"{name} must be a string or None, got {describe(value)}")
     return value
 
 
 def _instance(value, cls, name):
     if not isinstance(value, cls):
-        raise TypeError(f"{name} must be a {cls.__module__}.{cls.__name__}, got {_describe(value)}")
+        raise TypeError(f"{name} must be a {cls.__module__}.{cls.__name__}, got {describe(value)}")
     return value
 
 

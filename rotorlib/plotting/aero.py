@@ -3,7 +3,7 @@
 import numpy as np
 
 from .. import _validation as _v
-from .._validation import _describe
+from .._validation import describe
 from ._base import _axes, _text
 
 __all__ = ["disk_map"]
@@ -18,7 +18,7 @@ def _levels(levels):
     values = _v.as_float_array(levels, "levels")
     if values.ndim != 1 or values.size < 2 or np.any(np.diff(values) <= 0):
         raise ValueError(f"levels must be a count or an increasing 1-D array of at least 2 values, "
-                         f"got {_describe(levels)}")
+                         f"got {describe(levels)}")
     return values
 
 
@@ -48,13 +48,13 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     matplotlib Axes (polar)
     """
     if not callable(func):
-        raise TypeError(f"func must be callable as func(r, psi), got {_describe(func)}")
+        raise TypeError(f"func must be callable as func(r, psi), got {describe(func)}")
     _v.accepts(func, "func", 2, "r, psi")
     _text(title, "title")
     _text(label, "label")
     levels = _levels(levels)
     if isinstance(points, (str, bytes)) or np.shape(points) != (2,):
-        raise ValueError(f"points must be a pair (n_r, n_psi) of integers, got {_describe(points)}")
+        raise ValueError(f"points must be a pair (n_r, n_psi) of integers, got {describe(points)}")
     n_r, n_psi = (_v.bounded_int(p, "points", 2, MAX_GRID) for p in points)
     r = np.linspace(0.0, 1.0, n_r)
     psi = np.linspace(0.0, 2 * np.pi, n_psi)

@@ -9,7 +9,7 @@ its Axes. Nothing here solves anything; the explorers of
 import numpy as np
 
 from .. import _validation as _v
-from .._validation import _describe
+from .._validation import describe
 from ._base import _data, _figure, _instance, _text
 from .aero import disk_map
 from .fem import beam_mode_shapes
@@ -121,7 +121,7 @@ def forced_vibration_frame(fig, beta, amplification, t, x, *, frequency_ratio, d
     z_here = _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio")
     phi = _v.bounded(phase, "phase", 0.0, np.pi, unit=" rad")
     if isinstance(steady_amplitude, bool) or isinstance(steady_amplitude, (str, bytes)) or np.ndim(steady_amplitude):
-        raise TypeError(f"steady_amplitude must be a real scalar, got {_describe(steady_amplitude)}")
+        raise TypeError(f"steady_amplitude must be a real scalar, got {describe(steady_amplitude)}")
     d_here = float(_v.real_array(steady_amplitude, "steady_amplitude"))
     if np.isnan(d_here) or d_here < 0:
         raise ValueError(f"steady_amplitude must be non-negative (inf at undamped resonance), got {d_here!r}")
@@ -331,7 +331,7 @@ def flap_frame(fig, psi, flap, harmonics, *, title=None):
     psi = _data(psi, "psi")
     flap = _data(flap, "flap", like=("psi", psi))
     if not isinstance(harmonics, dict) or not harmonics or not all(isinstance(k, str) for k in harmonics):
-        raise TypeError(f"harmonics must be a non-empty dict of label -> coefficient, got {_describe(harmonics)}")
+        raise TypeError(f"harmonics must be a non-empty dict of label -> coefficient, got {describe(harmonics)}")
     values = np.degrees([_v.finite_scalar(v, f"harmonics[{k!r}]") for k, v in harmonics.items()])
     _text(title, "title")
     ax_t, ax_h = fig.subplots(1, 2, gridspec_kw={"width_ratios": [2, 1]})
@@ -586,7 +586,7 @@ def floquet_response_frame(fig, multipliers, t, response, *, period, xlabel="t",
     if reach is not None:
         reach = float(_v.positive(_v.finite_scalar(reach, "reach"), "reach"))
     if yscale not in ("linear", "symlog"):
-        raise ValueError(f"yscale must be 'linear' or 'symlog', got {_describe(yscale)}")
+        raise ValueError(f"yscale must be 'linear' or 'symlog', got {describe(yscale)}")
     t = _data(t, "t")
     response = _data(response, "response", like=("t", t))
     period = float(_v.positive(_v.finite_scalar(period, "period"), "period"))
@@ -703,20 +703,20 @@ def floquet_exponent_frame(fig, exponents, t, response, *, period, marks=None, b
 def _complex_data(value, name, *, ndim=1, rows=None):
     """Roots for a frame: a non-empty finite complex array of ``ndim`` dimensions (``rows`` rows), refused by name."""
     if isinstance(value, (str, bytes)) or value is None:
-        raise TypeError(f"{name} must be an array of complex numbers, got {_describe(value)}")
+        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)}")
     try:
         array = np.asarray(value)
     except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be an array of complex numbers, got {_describe(value)}") from exc
+        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)}") from exc
     if array.dtype == bool or not np.issubdtype(array.dtype, np.number):
-        raise TypeError(f"{name} must be an array of complex numbers, got {_describe(value)} (dtype {array.dtype})")
+        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)} (dtype {array.dtype})")
     array = array.astype(complex)
     if array.ndim != ndim or array.size == 0:
         raise ValueError(f"{name} must be a non-empty {ndim}-D array, got shape {array.shape}")
     if rows is not None and array.shape[0] != rows[1]:
         raise ValueError(f"{name} must have one row per entry of {rows[0]} ({rows[1]}), got shape {array.shape}")
     if not np.isfinite(array).all():
-        raise ValueError(f"{name} must be finite, got {_describe(value)}")
+        raise ValueError(f"{name} must be finite, got {describe(value)}")
     return array
 
 

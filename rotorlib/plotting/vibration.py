@@ -3,7 +3,7 @@
 import numpy as np
 
 from .. import _validation as _v
-from .._validation import _describe
+from .._validation import describe
 from ._base import PALETTE, _axes, _data, _finish_shapes, _instance, _text
 
 __all__ = ["beam_modes", "frequency_response", "mode_components", "time_response"]
@@ -73,7 +73,7 @@ def _pair_of_axes(ax):
     if isinstance(ax, Axes) or len(np.shape(ax)) != 1 or np.size(ax) != 2 or not all(
             isinstance(a, Axes) for a in ax):
         raise TypeError(f"ax must be a pair of matplotlib Axes (amplification, phase) when phase is true, "
-                        f"got {_describe(ax)}")
+                        f"got {describe(ax)}")
     return ax[0], ax[1]
 
 
@@ -142,7 +142,7 @@ def mode_components(result, *, ax=None, labels=None):
     if labels is not None and (isinstance(labels, str) or not all(isinstance(s, str) for s in np.ravel(labels))
                                or np.shape(labels) != (n_dof,)):
         raise ValueError(f"labels must be a list of {n_dof} strings, one per degree of freedom, "
-                         f"got {_describe(labels)}")
+                         f"got {describe(labels)}")
     ax = _axes(ax)
     width = 0.8 / n_modes
     pos = np.arange(n_dof)

@@ -19,7 +19,7 @@ from html import escape
 import numpy as np
 
 from .. import _validation as _v
-from .._validation import _describe
+from .._validation import describe
 
 __all__ = ["LABELS", "MAX_FRAMES", "MAX_OPTIONS", "live", "scrubber"]
 
@@ -77,7 +77,7 @@ def _description(name):
 def _check_draw(draw, names):
     """``draw`` must be callable as ``draw(fig, **params)`` with exactly these parameter names."""
     if not callable(draw):
-        raise TypeError(f"draw must be callable as draw(fig, **params), got {_describe(draw)}")
+        raise TypeError(f"draw must be callable as draw(fig, **params), got {describe(draw)}")
     try:
         signature = inspect.signature(draw)
     except (TypeError, ValueError):  # some builtins have no signature: accept, the call will tell
@@ -90,7 +90,7 @@ def _check_draw(draw, names):
 
 def _check_figsize(figsize):
     if isinstance(figsize, (str, bytes)) or np.shape(figsize) != (2,):
-        raise ValueError(f"figsize must be a pair (width, height) in inches, got {_describe(figsize)}")
+        raise ValueError(f"figsize must be a pair (width, height) in inches, got {describe(figsize)}")
     width, height = (_v.finite_scalar(s, "figsize") for s in figsize)
     if not (0 < width <= MAX_FIGSIZE and 0 < height <= MAX_FIGSIZE):
         raise ValueError(f"figsize must have both sides in (0, {MAX_FIGSIZE:g}] inches, got {figsize!r}")
@@ -114,12 +114,12 @@ def _slider_options(name, spec):
     if isinstance(spec, np.ndarray) and spec.ndim != 1:
         raise ValueError(f"slider {name} must be (min, max, step) or a non-empty 1-D list, got shape {spec.shape}")
     if not options:
-        raise ValueError(f"slider {name} must be (min, max, step) or a non-empty list, got {_describe(spec)}")
+        raise ValueError(f"slider {name} must be (min, max, step) or a non-empty list, got {describe(spec)}")
     if len(options) > MAX_OPTIONS:
         raise ValueError(f"slider {name} offers {len(options)} values, more than {MAX_OPTIONS}; pass fewer")
     for value in options:
         if isinstance(value, (list, tuple, dict, set, np.ndarray)):
-            raise ValueError(f"slider {name} values must be single values, got {_describe(value)}")
+            raise ValueError(f"slider {name} values must be single values, got {describe(value)}")
         if isinstance(value, numbers.Number) and not isinstance(value, bool):
             if isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real):
                 raise TypeError(f"slider {name} values must be real, got {value!r}")
@@ -156,7 +156,7 @@ def live(draw, *, figsize=(9.0, 3.6), **sliders):
     for name, spec in sliders.items():
         if isinstance(spec, tuple):
             if len(spec) != 3:
-                raise ValueError(f"slider {name} must be (min, max, step) or a non-empty list, got {_describe(spec)}")
+                raise ValueError(f"slider {name} must be (min, max, step) or a non-empty list, got {describe(spec)}")
             lo, hi, step = (_v.finite_scalar(s, f"slider {name}") for s in spec)
             if not lo < hi or not 0 < step <= hi - lo:
                 raise ValueError(f"slider {name} must be (min, max, step) with min < max and 0 < step <= max - min, "
@@ -166,7 +166,7 @@ def live(draw, *, figsize=(9.0, 3.6), **sliders):
         elif isinstance(spec, (list, np.ndarray)):
             specs[name] = _slider_options(name, spec)
         else:
-            raise ValueError(f"slider {name} must be (min, max, step) or a non-empty list, got {_describe(spec)}")
+            raise ValueError(f"slider {name} must be (min, max, step) or a non-empty list, got {describe(spec)}")
 
     import ipywidgets
     import matplotlib.pyplot as plt
@@ -233,7 +233,7 @@ def scrubber(draw, *, figsize=(9.0, 3.6), dpi=80, **values):
     _check_draw(draw, values)
     for name, vals in values.items():
         if isinstance(vals, (str, bytes, dict, set)) or np.ndim(vals) != 1 or len(vals) == 0:
-            raise ValueError(f"{name} must be a non-empty list of values, got {_describe(vals)}")
+            raise ValueError(f"{name} must be a non-empty list of values, got {describe(vals)}")
         if len(vals) > MAX_FRAMES:
             raise ValueError(f"{name} has {len(vals)} values, more than the {MAX_FRAMES} pictures a scrubber renders")
         _slider_options(name, list(vals))
