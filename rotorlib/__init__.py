@@ -39,6 +39,8 @@ examples
 rotor
     The elastic rotor of Chapter 5 (forward-flight response, hover stability) and beyond the book (forward-flight
     stability, root and hub loads, moment trim).
+exceptions
+    ``ConvergenceError`` and ``ResolutionWarning``: the two ways a method falls short on good input.
 claims
     Checked claims: a result against an independent reference, printed for
     the reader, recorded for the validation report, fatal when false.
@@ -54,11 +56,12 @@ widgets
 """
 
 from importlib import import_module
+from pkgutil import iter_modules
 
 __version__ = "0.1.0"
 
-_SUBMODULES = ("aero", "beams", "claims", "examples", "fem", "flap", "integrate", "periodic", "plotting", "results",
-               "rotor", "stability", "timefe", "vibration", "widgets")
+# The public submodules are the files on disk (no hand list to keep in step): a directory listing, no imports.
+_SUBMODULES = tuple(sorted(m.name for m in iter_modules(__path__) if not m.name.startswith("_")))
 __all__ = [*_SUBMODULES, "__version__"]
 
 

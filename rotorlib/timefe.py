@@ -54,6 +54,7 @@ import scipy.sparse.linalg as spla
 from scipy.special import roots_jacobi
 
 from . import _validation as _v
+from .exceptions import ResolutionWarning
 from .periodic import PeriodicSystem, _reciprocal
 from .results import TimeResponse
 from .stability import MAX_STATES, floquet
@@ -275,10 +276,6 @@ def _element_loads(element, wq, forcing):
     rhs = np.zeros((e, element.x.size, 2 * n))
     rhs[:, :, :n] = np.einsum("eg,gi,egr->eir", wq, element.n, forcing, optimize=True)
     return rhs
-
-
-class ResolutionWarning(RuntimeWarning):
-    """The time elements are too long for the fastest motion of the system: the answer is not to be trusted."""
 
 
 #: A degree-d element follows the free motion e^{s psi} of a system while h |s| <= RESOLUTION * d. Measured on
