@@ -493,6 +493,24 @@ class TimeResponse:
 
         return _evaluate(self, psi, self.velocity, 0, "derivative")
 
+    def velocity_mismatch(self, psi):
+        """The time elements' own error indicator v - dq/dψ at any ``psi``.
+
+        Velocity and displacement are separate unknowns, equal (v = dq/dψ) for the exact solution; their
+        mismatch between the nodes measures how well the element polynomials follow the motion (on the
+        rotor of Chapter 5, 2-170 times the true error of the tip deflection).
+
+        Parameters
+        ----------
+        psi : float or array_like, shape (m,)
+            Times ψ (rad), as for :meth:`evaluate`.
+
+        Returns
+        -------
+        ndarray, shape (n_dof, m), or (m,) for one degree of freedom (no m axis for a scalar ``psi``)
+        """
+        return self.velocity_at(psi) - self.evaluate(psi, 1)
+
     def plot(self, ax=None, *, velocity=False):
         """Plot the response against ψ: element polynomials as curves, node values as dots.
 

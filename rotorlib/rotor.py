@@ -15,7 +15,6 @@ r"""The elastic rotor of the book's Chapter 5: the blade's finite elements, redu
   its eigenvalues tracked along γ by :func:`rotorlib.stability.root_locus`.
 """
 
-import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -375,7 +374,7 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
     from .examples import FlightCase
     from .fem import reduce
     from .results import LinearInflow
-    from .timefe import MAX_ELEMENTS, MAX_NODES, NODE_PLACEMENTS, ResolutionWarning, _check_size, _periodic
+    from .timefe import MAX_ELEMENTS, MAX_NODES, NODE_PLACEMENTS, ResolutionWarning, periodic_responses, superpose
 
     _check_rotor(rotor)
     if not isinstance(case, FlightCase):
@@ -394,7 +393,6 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
     beam = rotor.blade()
     n_modes = _v.bounded_int(n_modes, "n_modes", 1, min(MAX_MODES, beam.n_dof),
                              why=f"the blade has {beam.n_dof} degrees of freedom")
-    _check_size(time_elements, time_nodes, n_modes)
     mu, h = case.advance_ratio, rotor.hub_offset
     _check_case(case, h)
     controls = _forcing_controls(case)
@@ -416,10 +414,8 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
         1.0, *(LinearInflow(uniform=0.0, induced=1.0, kx=kx, ky=1.0 - kx, model="unit", wake_skew=0.0)
                for kx in (1.0, 0.0))]
     loads = [model_of(blade_forcing(**zero, inflow=unit))._coefficients for unit in units]
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", ResolutionWarning)   # checked by convergence instead (docstring)
-        base, *solved = _periodic(model.system(), time_elements, time_nodes, nodes,
-                                  loads=[lambda psi, load=load: load(psi)[3] for load in loads])
+    base, *solved = periodic_responses(model.system(), [lambda psi, load=load: load(psi)[3] for load in loads],
+                                       n_elements=time_elements, n_nodes=time_nodes, nodes=nodes)
     psi, weights = _azimuth_grid(base.edges)
     x = beam.quadrature.points.ravel()
     dr = (1.0 - h) * beam.quadrature.weights.ravel()
@@ -432,8 +428,7 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
 
     parts = [motion(resp) for resp in solved]
     parts[1:] = [(f - parts[0][0], v - parts[0][1]) for f, v in parts[1:]]
-    solved[1:] = [dataclasses.replace(resp, displacement=resp.displacement - solved[0].displacement,
-                                      velocity=resp.velocity - solved[0].velocity) for resp in solved[1:]]
+    solved[1:] = [superpose(resp, [(-1.0, solved[0])]) for resp in solved[1:]]
     base_f, base_v = motion(base)
 
     def coefficients(value):
@@ -472,17 +467,14 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, time_el
         ct_old, g_old = ct, g
         ct = min(max(ct + step, 0.5 * ct), MAX_THRUST_COEFFICIENT)     # secant, kept in momentum theory's range
     coef = coefficients(value)            # the converged response, by the same superposition
-    arrays = {name: getattr(base, name) + sum(c * getattr(p, name) for c, p in zip(coef, solved, strict=True))
-              for name in ("displacement", "velocity")}
-    for array in (*arrays.values(), base.psi, base.edges):
+    for array in (base.psi, base.edges):
         array.setflags(write=False)
-    response = dataclasses.replace(base, **arrays)
+    response = superpose(base, zip(coef, solved, strict=True))
     model = model_of(blade_forcing(**controls, inflow=value))
     tip = (1.0 - h) * beam.shape_values(model.modes, 1.0)
     # the time elements' own error indicator: v and dq/dψ are separate unknowns, equal for the exact solution
     # (measured 2-170 times the true error of the tip deflection, from 1e-13 to 2e-2)
-    mismatch = float(np.max(np.abs(tip @ (np.asarray(response.velocity_at(psi)).reshape(n_modes, -1)
-                                          - np.asarray(response.evaluate(psi, 1)).reshape(n_modes, -1)))))
+    mismatch = float(np.max(np.abs(tip @ np.asarray(response.velocity_mismatch(psi)).reshape(n_modes, -1))))
     size = float(np.max(np.abs(tip @ np.asarray(response.evaluate(psi)).reshape(n_modes, -1))))
     if mismatch > TIME_ERROR_REFUSE * size:
         raise ValueError(f"the time elements cannot follow this response: |v - dq/dψ| at the tip reaches "

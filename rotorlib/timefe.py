@@ -44,6 +44,7 @@ Borri, M. (1986), Helicopter rotor dynamics by finite element time approximation
 *Computers & Mathematics with Applications* 12A(1), 149-160.
 """
 
+import dataclasses
 import functools
 import warnings
 
@@ -60,7 +61,7 @@ from .results import TimeResponse
 from .stability import MAX_STATES, floquet
 
 __all__ = ["MAX_ELEMENTS", "MAX_NODES", "NODE_PLACEMENTS", "ResolutionWarning", "element_nodes",
-           "initial_value_response", "periodic_response", "shape_functions"]
+           "initial_value_response", "periodic_response", "periodic_responses", "shape_functions", "superpose"]
 
 #: Node placements within an element.
 NODE_PLACEMENTS = ("lobatto", "equispaced")
@@ -478,6 +479,127 @@ def periodic_response(system, *, n_elements=4, n_nodes=17, nodes="lobatto"):
         warnings.warn(f"{_too_long(ratio, needed, fastest, n_nodes)}: on {finer} elements the response changes by "
                       f"{change:.2g} of its size (the error of this answer, roughly)", ResolutionWarning, stacklevel=2)
     return coarse
+
+
+def periodic_responses(system, loads=(), *, n_elements=4, n_nodes=17, nodes="lobatto"):
+    r"""Periodic responses of ``system`` to its own forcing and to each of ``loads``, with one factorization.
+
+    The time-element matrix of :func:`periodic_response` depends on the system's mass, damping and stiffness
+    only; its factorization serves any number of right-hand sides. A caller whose forcing is a combination of
+    known parts (a rotor's controls and unit inflows, say) solves for each part once and combines the
+    responses with :func:`superpose`.
+
+    Unlike :func:`periodic_response`, nothing is re-solved on a finer mesh and no
+    :class:`~rotorlib.exceptions.ResolutionWarning` is raised: the caller checks convergence, for example with
+    :meth:`~rotorlib.results.TimeResponse.velocity_mismatch`. A problem without a unique periodic solution
+    (a Floquet multiplier of the homogeneous system at 1) is refused as there.
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+        :math:`M q'' + C(\psi) q' + K(\psi) q = F(\psi)`.
+    loads : sequence of callables, optional
+        Further forcings, each ``load(psi)`` taking a 1-D array of m azimuths (rad) and returning shape
+        (m, n_dof).
+    n_elements : int, optional
+        Equal time elements over the period, 1 to 2000.
+    n_nodes : int, optional
+        Nodes per element, 2 to 60.
+    nodes : {"lobatto", "equispaced"}, optional
+        Node placement in each element.
+
+    Returns
+    -------
+    tuple of TimeResponse
+        ``1 + len(loads)`` responses on one mesh: to ``system``'s forcing, then to each load.
+
+    Examples
+    --------
+    >>> from rotorlib.periodic import PeriodicSystem
+    >>> import numpy as np
+    >>> sys = PeriodicSystem(1.0, 0.2, 4.0, lambda p: np.cos(p))
+    >>> own, unit = periodic_responses(sys, [lambda p: np.ones((p.size, 1))])
+    >>> round(float(unit.evaluate(1.0)), 12)   # q = 1/4 for the constant load 1
+    0.25
+    """
+    _check_system(system)
+    n_elements = _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
+    n_nodes = _v.bounded_int(n_nodes, "n_nodes", 2, MAX_NODES)
+    nodes = _check_nodes(n_nodes, nodes)
+    if callable(loads) or isinstance(loads, (str, bytes)):
+        raise TypeError(f"loads must be a sequence of callables load(psi), got {_v.describe(loads)}")
+    try:
+        loads = list(loads)
+    except TypeError:
+        raise TypeError(f"loads must be a sequence of callables load(psi), got {_v.describe(loads)}") from None
+    for k, load in enumerate(loads):
+        if not callable(load):
+            raise TypeError(f"loads[{k}] must be a callable load(psi), got {_v.describe(load)}")
+    _check_size(n_elements, n_nodes, system.n_dof)
+    shape = (system.n_dof,)
+
+    def checked(k, load):
+        def call(psi):
+            out = _v.as_float_array(load(psi), f"loads[{k}](psi)")
+            if out.shape != (psi.size, *shape):
+                raise ValueError(f"loads[{k}](psi) must return shape (len(psi), n_dof) = ({psi.size}, "
+                                 f"{shape[0]}), got {out.shape}")
+            if not np.all(np.isfinite(out)):
+                raise ValueError(f"loads[{k}](psi) must return finite values")
+            return out
+        return call
+
+    return tuple(_periodic(system, n_elements, n_nodes, nodes, [checked(k, f) for k, f in enumerate(loads)]))
+
+
+def superpose(base, terms):
+    """The response ``base + sum(c * r for c, r in terms)`` of a linear system, on ``base``'s mesh.
+
+    Responses of one system to several loads (:func:`periodic_responses`) add: the combination is the
+    response to the combined load, node values and element polynomials alike.
+
+    Parameters
+    ----------
+    base : TimeResponse
+        The first response.
+    terms : iterable of (float, TimeResponse)
+        Coefficients and responses on the same mesh as ``base`` (same times, degrees of freedom, nodes).
+
+    Returns
+    -------
+    TimeResponse
+
+    Examples
+    --------
+    >>> from rotorlib.periodic import PeriodicSystem
+    >>> import numpy as np
+    >>> sys = PeriodicSystem(1.0, 0.2, 4.0, lambda p: np.cos(p))
+    >>> own, unit = periodic_responses(sys, [lambda p: np.ones((p.size, 1))])
+    >>> round(float(superpose(own, [(2.0, unit)]).evaluate(0.0) - own.evaluate(0.0)), 12)
+    0.5
+    """
+    if not isinstance(base, TimeResponse):
+        raise TypeError(f"base must be a TimeResponse (from rotorlib.timefe), got {_v.describe(base)}")
+    displacement, velocity = base.displacement.copy(), base.velocity.copy()
+    try:
+        terms = list(terms)
+    except TypeError:
+        raise TypeError(f"terms must be an iterable of (coefficient, TimeResponse) pairs, got "
+                        f"{_v.describe(terms)}") from None
+    for k, term in enumerate(terms):
+        if not (isinstance(term, tuple) and len(term) == 2 and isinstance(term[1], TimeResponse)):
+            raise TypeError(f"terms[{k}] must be a (coefficient, TimeResponse) pair, got {_v.describe(term)}")
+        c = _v.finite_scalar(term[0], f"terms[{k}][0]")
+        r = term[1]
+        if (r.displacement.shape != displacement.shape or r.nodes != base.nodes or r.periodic != base.periodic
+                or not np.array_equal(r.edges, base.edges) or r.n_nodes != base.n_nodes):
+            raise ValueError(f"terms[{k}] is on another mesh than base (elements, nodes or degrees of freedom "
+                             "differ): only responses of one solve add")
+        displacement += c * r.displacement
+        velocity += c * r.velocity
+    for array in (displacement, velocity):
+        array.setflags(write=False)
+    return dataclasses.replace(base, displacement=displacement, velocity=velocity)
 
 
 def _periodic(system, n_elements, n_nodes, nodes, loads=(), *, resolution=False, check_resonance=True):

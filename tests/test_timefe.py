@@ -528,3 +528,39 @@ def test_resonance_is_refused_on_every_mesh():
 def test_coefficients_not_periodic_with_the_period_are_refused():
     with pytest.raises(ValueError, match=r"forcing\(psi\) is not periodic with period = 1"):
         timefe.periodic_response(PeriodicSystem(1.0, 0.2, 3.0, np.sin, period=1.0))
+
+
+def test_periodic_responses_share_one_factorization_and_superpose_linearly():
+    """Loads add (a second method: one periodic_response of the summed forcing); the mismatch indicator
+    is small where the elements resolve the motion and large where they cannot."""
+    m, c, k = np.diag([1.0, 2.0]), np.array([[0.3, 0.1], [0.0, 0.2]]), np.diag([4.0, 9.0])
+    sys = PeriodicSystem(m, c, k, lambda p: np.array([np.cos(p), np.sin(2 * p)]))
+    extra = [lambda p: np.stack([np.sin(3 * p), np.ones_like(p)], axis=1), lambda p: np.stack([p * 0, np.cos(p)], 1)]
+    own, first, second = timefe.periodic_responses(sys, extra)
+    combined = timefe.superpose(own, [(2.0, first), (-0.5, second)])
+    total = PeriodicSystem(m, c, k,
+                           lambda p: (np.array([np.cos(p), np.sin(2 * p)]) + 2.0 * extra[0](np.array([p]))[0]
+                                      - 0.5 * extra[1](np.array([p]))[0]))
+    direct = timefe.periodic_response(total)
+    psi = np.linspace(0.0, 2 * np.pi, 37)
+    # both are the same linear solve of the same mesh: agreement to round-off (1e-12 on O(1) values)
+    assert np.max(np.abs(combined.evaluate(psi) - direct.evaluate(psi))) < 1e-12
+    assert np.max(np.abs(combined.velocity_at(psi) - direct.velocity_at(psi))) < 1e-12
+    assert np.max(np.abs(combined.velocity_mismatch(psi))) < 1e-8
+    coarse, = timefe.periodic_responses(PeriodicSystem(1.0, 0.1, 1.0, lambda p: np.cos(9 * p)),
+                                           n_elements=1, n_nodes=5)
+    assert np.max(np.abs(coarse.velocity_mismatch(psi))) > 0.1 * np.max(np.abs(coarse.evaluate(psi)))
+
+
+def test_periodic_responses_and_superpose_refuse_by_name():
+    sys = PeriodicSystem(1.0, 0.2, 4.0, lambda p: np.cos(p))
+    with pytest.raises(ValueError, match=r"loads\[0\]\(psi\) must return shape"):
+        timefe.periodic_responses(sys, [lambda p: np.ones(p.size)])
+    with pytest.raises(TypeError, match="loads must be a sequence"):
+        timefe.periodic_responses(sys, lambda p: p)
+    a, = timefe.periodic_responses(sys, n_elements=2)
+    b, = timefe.periodic_responses(sys, n_elements=3)
+    with pytest.raises(ValueError, match=r"terms\[0\] is on another mesh"):
+        timefe.superpose(a, [(1.0, b)])
+    with pytest.raises(TypeError, match=r"terms\[0\] must be a \(coefficient, TimeResponse\) pair"):
+        timefe.superpose(a, [b])
