@@ -33,8 +33,8 @@ class Graph:
     reach: list = field(default_factory=list)          # (module, line, expression) reading another's _name
 
 
-def _module_name(path):
-    parts = list(path.relative_to(ROOT.parent).with_suffix("").parts)
+def _module_name(path, root):
+    parts = list(path.relative_to(root.parent).with_suffix("").parts)
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
@@ -56,7 +56,7 @@ def read(root=ROOT):
     """The :class:`Graph` of the package at ``root``."""
     graph = Graph()
     for path in sorted(root.rglob("*.py")):
-        graph.files[_module_name(path)] = path
+        graph.files[_module_name(path, root)] = path
     for module, path in graph.files.items():
         tree = ast.parse(path.read_text(), filename=str(path))
         inside = {id(n) for f in ast.walk(tree) if isinstance(f, (ast.FunctionDef, ast.AsyncFunctionDef))
