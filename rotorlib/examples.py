@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _validation as _v
+from .periodic import HarmonicResponse, PeriodicSystem
 
 __all__ = ["FLAP_FREQUENCY", "FlightCase", "Rotor", "RotorDimensions", "bo105_dimensions", "book_flight_cases",
            "hingeless_rotor"]
@@ -422,3 +423,122 @@ def bo105_dimensions():
         flap_inertia_kg_m2=231.7, flap_spring_n_m_rad=113330.0, lift_slope=6.113,
         source=("HEROES helicopter toolbox (Cuerva Tejero et al., UPM), heroes/heroesData/rigidHe/rigidBo105.m, "
                 "built on the Bo 105 data of Padfield, Helicopter Flight Dynamics, 2nd ed., Blackwell (2007)"))
+
+
+# The book's small systems (Chapters 3-4): written once here, used by the pages and the explorers.
+
+__all__ += ["OscillatorExample", "book_oscillator", "mathieu_system"]
+
+#: Most harmonics of the forcing of :func:`book_oscillator` (the book uses 1 to 5).
+MAX_OSCILLATOR_HARMONICS = 100
+
+
+def mathieu_system(*, a, q):
+    r"""Mathieu's equation :math:`y'' + (a - 2q\cos 2t)\,y = 0` as a homogeneous PeriodicSystem of period π.
+
+    The classic test of Floquet theory; not an equation of the book, whose Chapter-4 pages use it beside the
+    flapping blade (Sections 4.4-4.6). M = 1, C = 0,
+    :math:`K(t) = a - 2q\cos 2t`, F = 0. The system is vectorized: :meth:`~rotorlib.periodic.PeriodicSystem.at`
+    evaluates K for a whole array of t in one call.
+
+    Parameters
+    ----------
+    a : float
+        Mathieu's a, the square of the natural frequency (nondimensional time t).
+    q : float
+        Mathieu's q, the depth of the parametric pumping.
+
+    Returns
+    -------
+    PeriodicSystem
+        One degree of freedom, homogeneous, period π.
+
+    References
+    ----------
+    M. Abramowitz & I. A. Stegun, *Handbook of Mathematical Functions* (1964), Eq. (20.1.1); the form of
+    ``scipy.special.mathieu_a``.
+
+    Examples
+    --------
+    >>> system = mathieu_system(a=1.0, q=0.5)
+    >>> round(system.period, 6), system.is_homogeneous
+    (3.141593, True)
+    >>> float(system.at(0.0).stiffness[0, 0])
+    0.0
+    """
+    a = _v.finite_scalar(a, "a")
+    q = _v.finite_scalar(q, "q")
+
+    def coefficients(t):
+        return 1.0, 0.0, a - 2.0 * q * np.cos(2.0 * t), 0.0
+
+    return PeriodicSystem.from_function(coefficients, period=np.pi, vectorized=True).homogeneous()
+
+
+@dataclass(frozen=True)
+class OscillatorExample:
+    r"""The chapter-3 example of :func:`book_oscillator`: the system and its exact periodic solution.
+
+    Attributes
+    ----------
+    system : PeriodicSystem
+        :math:`u'' + 2u' + 3u = f(\psi)`, period 2π.
+    solution : HarmonicResponse
+        The exact periodic solution u(ψ) as a Fourier series (call it: ``solution(psi)``, or
+        ``solution(psi, derivative=1)`` for u'); its ``residual`` is measured on 64 points per harmonic.
+    n_harmonics : int
+        N, the harmonics of the forcing.
+    """
+
+    system: PeriodicSystem
+    solution: HarmonicResponse
+    n_harmonics: int
+
+
+def book_oscillator(*, n_harmonics=5):
+    r"""The book's chapter-3 example :math:`u'' + 2u' + 3u = \sum_{n=1}^{N}(\sin n\psi + \cos n\psi)`.
+
+    Eq. (3.15) with N = 5 (Section 3.3), Eqs. (3.49)-(3.59) with N = 1-3 (Sections 3.7-3.8). Its periodic
+    solution is exact by harmonic balance, one 2×2 solve per harmonic:
+
+    .. math::
+        u(\psi) = \sum_{n=1}^{N} a_n\cos n\psi + b_n\sin n\psi,\qquad
+        a_n = \frac{3 - n^2 - 2n}{d_n},\quad b_n = \frac{3 - n^2 + 2n}{d_n},\quad d_n = (3 - n^2)^2 + 4n^2.
+
+    Parameters
+    ----------
+    n_harmonics : int, optional
+        N, 1 to 100.
+
+    Returns
+    -------
+    OscillatorExample
+        ``system`` (a :class:`~rotorlib.periodic.PeriodicSystem`, period 2π) and ``solution`` (the exact
+        periodic u(ψ), a :class:`~rotorlib.periodic.HarmonicResponse`).
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Section 3.3, Eq. (3.15); Sections 3.7-3.8, Eqs. (3.49)-(3.59).
+
+    Examples
+    --------
+    >>> example = book_oscillator(n_harmonics=1)     # u = sin(psi)/2
+    >>> round(float(example.solution(np.pi / 2)), 12)
+    0.5
+    """
+    n_harmonics = _v.bounded_int(n_harmonics, "n_harmonics", 1, MAX_OSCILLATOR_HARMONICS)
+    n = np.arange(1, n_harmonics + 1)
+    d = (3 - n**2) ** 2 + 4 * n**2
+    cos, sin = (3 - n**2 - 2 * n) / d, (3 - n**2 + 2 * n) / d
+
+    def forcing(psi):
+        return float(np.sum(np.sin(n * psi) + np.cos(n * psi)))
+
+    system = PeriodicSystem(1.0, 2.0, 3.0, forcing)
+    series = dict(mean=np.zeros(1), cos=cos[None, :], sin=sin[None, :], period=2 * np.pi)
+    exact = HarmonicResponse(**series, residual=0.0)
+    psi = np.linspace(0.0, 2 * np.pi, 64 * n_harmonics, endpoint=False)
+    load = np.sin(np.outer(psi, n)).sum(axis=1) + np.cos(np.outer(psi, n)).sum(axis=1)
+    residual = exact(psi, 2) + 2.0 * exact(psi, 1) + 3.0 * exact(psi) - load
+    solution = HarmonicResponse(**series, residual=float(np.max(np.abs(residual))))
+    return OscillatorExample(system=system, solution=solution, n_harmonics=n_harmonics)

@@ -88,3 +88,51 @@ def test_bad_dimensions_named(change, word):
 
 def _kw():
     return dict(n_blades=4, lock_number=5.5, solidity=0.07, lift_slope=5.73, drag_coefficient=0.01, speed=6.9)
+
+
+def test_mathieu_system_against_the_closed_form_at_q_zero_and_an_independent_monodromy():
+    import scipy.integrate
+
+    import rotorlib as rl
+
+    # exact at q = 0: Φ(π) of y'' + a y = 0 has trace 2 cos(π√a)
+    for a in (0.25, 2.0, 5.0):
+        trace = np.trace(rl.stability.floquet(examples.mathieu_system(a=a, q=0.0)).transition_matrix)
+        assert abs(trace - 2 * np.cos(np.pi * np.sqrt(a))) < 1e-10
+    # q ≠ 0: against a DOP853 monodromy of the equation written out here
+    a, q = 1.0, 1.0
+    columns = [scipy.integrate.solve_ivp(lambda t, x: [x[1], -(a - 2 * q * np.cos(2 * t)) * x[0]], (0, np.pi), x0,
+                                         method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1] for x0 in np.eye(2)]
+    system = examples.mathieu_system(a=a, q=q)
+    assert system.is_homogeneous and abs(system.period - np.pi) < 1e-15
+    np.testing.assert_allclose(rl.stability.floquet(system).transition_matrix, np.array(columns).T, atol=1e-9)
+    t = np.linspace(0.0, np.pi, 7)
+    np.testing.assert_allclose(system.at(t).stiffness[:, 0, 0], a - 2 * q * np.cos(2 * t), rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("n_harmonics", [1, 3, 5])
+def test_book_oscillator_solution_against_harmonic_balance_and_the_closed_form(n_harmonics):
+    import rotorlib as rl
+
+    example = examples.book_oscillator(n_harmonics=n_harmonics)
+    psi = np.linspace(0.0, 2 * np.pi, 97)
+    # a second method: the library's harmonic balance of the same system
+    balance = rl.periodic.harmonic_balance(example.system, n_harmonics + 3)
+    np.testing.assert_allclose(example.solution(psi), balance(psi), rtol=0, atol=1e-12)
+    assert example.solution.residual < 1e-12 and example.n_harmonics == n_harmonics
+    forcing = np.array([example.system.at(p).forcing[0] for p in psi[:5]])
+    n = np.arange(1, n_harmonics + 1)
+    np.testing.assert_allclose(forcing, [np.sum(np.sin(n * p) + np.cos(n * p)) for p in psi[:5]], atol=1e-14)
+    if n_harmonics == 1:      # exact by hand: u = sin(ψ)/2
+        np.testing.assert_allclose(example.solution(psi), np.sin(psi) / 2, rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("call, word", [
+    (lambda: examples.mathieu_system(a=np.nan, q=1.0), "a"),
+    (lambda: examples.mathieu_system(a=1.0, q="x"), "q"),
+    (lambda: examples.book_oscillator(n_harmonics=0), "n_harmonics"),
+    (lambda: examples.book_oscillator(n_harmonics=2.5), "n_harmonics"),
+])
+def test_small_systems_refuse_bad_input_by_name(call, word):
+    with pytest.raises((ValueError, TypeError), match=word):
+        call()

@@ -26,3 +26,13 @@ ENTRIES = [
           call=lambda **kw: examples.RotorDimensions(**_DIMENSIONS).flexural_stiffness(**kw)),
     Entry(examples.bo105_dimensions, {}),
 ]
+
+ENTRIES += [
+    Entry(examples.mathieu_system, dict(a=1.0, q=0.5)),
+    Entry(examples.book_oscillator, dict(n_harmonics=3), counts=("n_harmonics",)),
+    Entry(examples.OscillatorExample, dict(system=examples.book_oscillator(n_harmonics=1).system,
+                                           solution=examples.book_oscillator(n_harmonics=1).solution,
+                                           n_harmonics=1),
+          skip={"system": "a record: stored as given", "solution": "a record: stored as given",
+                "n_harmonics": "a record: stored as given"}),
+]
