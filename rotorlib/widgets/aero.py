@@ -2,6 +2,11 @@
 
 import numpy as np
 
+from .. import _validation as _v
+from .. import plotting
+from ..aero import linear_inflow
+from ..flap import flight_condition
+
 __all__ = ["FLAP_EXPLORER_CONTROLS", "flap_explorer", "inflow_explorer"]
 
 
@@ -25,10 +30,6 @@ def inflow_explorer(fig, *, advance_ratio, model="drees", thrust_coefficient=0.0
     -------
     matplotlib Axes (polar)
     """
-    from .. import _validation as _v
-    from .. import plotting
-    from ..aero import linear_inflow
-
     disk_angle = np.radians(_v.finite_scalar(disk_angle_deg, "disk_angle_deg"))
     try:
         lin = linear_inflow(thrust_coefficient, advance_ratio=advance_ratio, disk_angle=disk_angle, model=model)
@@ -66,10 +67,6 @@ def flap_explorer(fig, *, advance_ratio, lock_number, n_harmonics=8):
     -------
     (Axes, Axes)
     """
-    from .. import _validation as _v
-    from .. import plotting
-    from ..flap import flight_condition
-
     n_harmonics = _v.positive_int(n_harmonics, "n_harmonics")
     if n_harmonics < 2:
         raise ValueError(f"n_harmonics must be at least 2 (the explorer shows the second harmonic), got {n_harmonics}")

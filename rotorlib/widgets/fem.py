@@ -2,6 +2,9 @@
 
 import numpy as np
 
+from .. import plotting
+from ..fem import RotatingBeam
+
 __all__ = ["rotating_beam_explorer"]
 
 
@@ -29,9 +32,6 @@ def rotating_beam_explorer(fig, *, speed, root="clamped", n_elements=None, n_mod
     -------
     matplotlib Axes
     """
-    from .. import plotting
-    from ..fem import RotatingBeam
-
     reference = RotatingBeam.uniform(root=root).modes(speed, n_modes)
     if n_elements is None:
         return plotting.rotating_beam_frame(fig, reference, title=f"{root} root, λ = {speed:g} (default elements)")

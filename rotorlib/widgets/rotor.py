@@ -4,6 +4,12 @@ import functools
 
 import numpy as np
 
+from .. import _validation as _v
+from .. import plotting
+from ..examples import FlightCase, hingeless_rotor
+from ..flap import hover_flap_roots
+from ..rotor import INFLOWS, forward_flight_response, hover_stability
+
 __all__ = ["forward_flight_explorer", "hover_stability_explorer"]
 
 #: Largest Lock number of the hover explorer (real blades: 2-15; the first mode is critically damped near 18).
@@ -31,8 +37,6 @@ FLIGHT_HARMONICS = 6
 @functools.lru_cache(maxsize=1)
 def _rotor():
     """The stand-in rotor (its speed is solved by Brent's method, ~0.5 s: once per session)."""
-    from ..examples import hingeless_rotor
-
     return hingeless_rotor()
 
 
@@ -49,8 +53,6 @@ def _damping_ratios(roots, pairs):
 
 
 def _rigid(gammas, flap_frequency):
-    from ..flap import hover_flap_roots
-
     roots = np.array([hover_flap_roots(g, flap_frequency=flap_frequency) for g in gammas])
     return roots, _damping_ratios(roots, np.array([[0, 1]]))[:, 0]
 
@@ -58,8 +60,6 @@ def _rigid(gammas, flap_frequency):
 @functools.lru_cache(maxsize=HOVER_MAX_MODES)
 def _hover_sweep(n_modes):
     """The γ sweep of the loci for ``n_modes`` (read-only arrays: they are shared between frames)."""
-    from ..rotor import hover_stability
-
     rotor = _rotor()
     sweep = hover_stability(rotor, HOVER_SWEEP, n_modes=n_modes)
     pairs = _mode_pairs(sweep.roots[0])
@@ -96,10 +96,6 @@ def hover_stability_explorer(fig, *, lock_number, n_modes=1):
     -------
     (Axes, Axes)
     """
-    from .. import _validation as _v
-    from ..plotting.frames import hover_stability_frame
-    from ..rotor import hover_stability
-
     gamma = _v.bounded(lock_number, "lock_number", 0.0, HOVER_MAX_LOCK, why="real blades: 2-15")
     n_modes = _v.bounded_int(n_modes, "n_modes", 1, HOVER_MAX_MODES, why="the view holds five modes")
     rotor = _rotor()
@@ -119,7 +115,7 @@ def hover_stability_explorer(fig, *, lock_number, n_modes=1):
 
     title = (f"γ = {gamma:g}, {n_modes} mode{'s' if n_modes > 1 else ''}: first mode ζ = {_shown(first)} "
              f"(rigid, ν = {rotor.flap_frequency:.4g}: {_shown(rigid_first[0])})")
-    return hover_stability_frame(fig, HOVER_SWEEP, loci, zeta, upper(roots), lock_number=gamma,
+    return plotting.hover_stability_frame(fig, HOVER_SWEEP, loci, zeta, upper(roots), lock_number=gamma,
                                  rigid_loci=rigid_loci, rigid_damping=rigid_zeta, rigid_roots=upper(rigid_roots),
                                  xlim=HOVER_REAL_VIEW, ylim=(-0.03 * top, top), zoom=zoom, title=title)
 
@@ -157,11 +153,6 @@ def forward_flight_explorer(fig, *, advance_ratio, collective, cyclic_sin, inflo
     -------
     (Axes, Axes)
     """
-    from .. import _validation as _v
-    from ..examples import FlightCase
-    from ..plotting.frames import forward_flight_frame
-    from ..rotor import INFLOWS, forward_flight_response
-
     mu = _v.bounded(advance_ratio, "advance_ratio", *FLIGHT_ADVANCE_RATIO, why="the book's cases: 0.15-0.35")
     theta0 = _v.bounded(collective, "collective", *FLIGHT_COLLECTIVE, unit=" degrees")
     theta1s = _v.bounded(cyclic_sin, "cyclic_sin", *FLIGHT_CYCLIC, unit=" degrees")
@@ -177,10 +168,10 @@ def forward_flight_explorer(fig, *, advance_ratio, collective, cyclic_sin, inflo
             raise
         reason = ("no positive thrust at these controls:\nmomentum theory has no inflow (raise θ0)"
                   if "no positive thrust" in text else "the inflow loop did not converge")
-        return forward_flight_frame(fig, None, None, None, message=reason, title=f"{controls}: no solution",
+        return plotting.forward_flight_frame(fig, None, None, None, message=reason, title=f"{controls}: no solution",
                                     **views)
     psi = np.linspace(0.0, 2.0 * np.pi, 361)
     mean, cos, sin = result.harmonics(FLIGHT_HARMONICS)
     amplitudes = np.concatenate([[abs(mean)], np.hypot(cos, sin)])
     title = f"{controls}: C_T/σ = {result.thrust_per_solidity:.4f}, λ = {result.inflow:.4f}"
-    return forward_flight_frame(fig, psi, result.evaluate(psi), amplitudes, title=title, **views)
+    return plotting.forward_flight_frame(fig, psi, result.evaluate(psi), amplitudes, title=title, **views)

@@ -2,6 +2,14 @@
 
 import numpy as np
 
+from .. import _quadrature as _q
+from .. import _validation as _v
+from .. import plotting
+from ..examples import mathieu_system
+from ..flap import FlappingBlade, hover_flap_roots
+from ..integrate import rk4_system
+from ..stability import floquet
+
 __all__ = ["flap_stability_explorer", "mathieu_explorer", "transition_matrix_explorer"]
 
 #: Ranges of the Mathieu explorers (the Ince-Strutt chart of the pages spans q in [0, 10], a in [-5, 25]).
@@ -17,21 +25,11 @@ MATHIEU_PERIODS, FLAP_REVOLUTIONS = 10, 6
 MATHIEU_VIEW = 3.0
 #: Fixed view of the flap explorer's exponent plane, per rev (hover: Re s = -γ/16, -1.25 at γ = 20).
 FLAP_EXPONENT_VIEW = ((-1.4, 0.4), (-0.6, 0.6))
-
-
-def _mathieu_system(a, q):
-    """y'' + (a - 2q cos 2t) y = 0 as a homogeneous PeriodicSystem of period π (one call per array of t)."""
-    from ..periodic import PeriodicSystem
-
-    def coefficients(t):
-        return 1.0, 0.0, a - 2.0 * q * np.cos(2.0 * t), 0.0
-
-    return PeriodicSystem.from_function(coefficients, period=np.pi, vectorized=True).homogeneous()
+#: Largest h·|rate| of the RK4 steps of the free responses (rate: the largest eigenvalue of A(ψ) in modulus).
+RK4_RESOLUTION = 0.05
 
 
 def _mathieu_arguments(a, q):
-    from .. import _validation as _v
-
     a = _v.bounded(a, "a", *MATHIEU_A)
     q = _v.bounded(q, "q", *MATHIEU_Q)
     return a, q
@@ -43,13 +41,19 @@ def _multiplier_error(approximate, reference):
     return float(max(d.min(axis=1).max(), d.min(axis=0).max()))
 
 
-def _free_response(rhs, x0, t):
-    import scipy.integrate
+def _free_response(system, q0, v0, t):
+    """q(t) of a homogeneous one-degree-of-freedom system on the equally spaced times ``t`` (from t = 0).
 
-    sol = scipy.integrate.solve_ivp(rhs, (t[0], t[-1]), x0, method="DOP853", t_eval=t, rtol=1e-10, atol=1e-12)
-    if not sol.success:
-        raise RuntimeError(f"the free response could not be integrated: {sol.message}")
-    return sol.y[0]
+    The book's RK4 (:func:`rotorlib.integrate.rk4_system`) with ``k`` steps between samples, k chosen so that
+    h times the fastest rate of A(ψ) over a period stays at most :data:`RK4_RESOLUTION` (and k >= 4): well below
+    the line width of the plot (a relative error of ~1e-5 at the largest a, q of the Mathieu explorer).
+    """
+    spacing = t[1] - t[0]
+    grid = np.linspace(0.0, system.period, 64, endpoint=False)
+    rate = float(np.max(np.abs(np.linalg.eigvals(system.state_matrix(grid)))))
+    k = max(4, int(np.ceil(spacing * rate / RK4_RESOLUTION)))
+    out = rk4_system(system, q0=q0, v0=v0, t_end=t[-1], step=spacing / k, save_every=k)
+    return out.y[0]
 
 
 def transition_matrix_explorer(fig, *, n_steps, q=1.0, a=1.0):
@@ -76,26 +80,22 @@ def transition_matrix_explorer(fig, *, n_steps, q=1.0, a=1.0):
     -------
     (Axes, Axes)
     """
-    from .. import _validation as _v
-    from .. import plotting
-    from ..stability import floquet
-
     n_steps = _v.bounded_int(n_steps, "n_steps", 1, MAX_PIECES)
     a, q = _mathieu_arguments(a, q)
-    system = _mathieu_system(a, q)
+    system = mathieu_system(a=a, q=q)
     book = floquet(system, method="piecewise-exponential", n_steps=n_steps)
     accurate = floquet(system)
     t = np.linspace(0.0, np.pi, 401)
     edges = np.linspace(0.0, np.pi, n_steps + 1)
-    h, mid = np.pi / n_steps, 0.5 * (edges[:-1] + edges[1:])
-    gauss = mid[:, None] + np.array([-1.0, 1.0]) * h / (2.0 * np.sqrt(3.0))
+    gauss, weights = _q.over_elements(edges, 2)
 
-    def entry(x):
-        return -(a - 2.0 * q * np.cos(2.0 * x))
+    def entry(x):       # the entry -K(t) of A(t) = [[0, 1], [-K, 0]], at the azimuths x (any shape)
+        return system.state_matrix(np.ravel(x))[:, 1, 0].reshape(np.shape(x))
 
+    means = (entry(gauss) * weights).sum(axis=1) / np.diff(edges)
     error = _multiplier_error(book.multipliers, accurate.multipliers)
     title = f"K = {n_steps} pieces, a = {a:g}, q = {q:g}: max multiplier error {error:.1e}"
-    return plotting.transition_matrix_frame(fig, t, entry(t), edges, entry(gauss).mean(axis=1), book.multipliers,
+    return plotting.transition_matrix_frame(fig, t, entry(t), edges, means, book.multipliers,
                                             accurate.multipliers, title=title)
 
 
@@ -104,9 +104,9 @@ def mathieu_explorer(fig, *, a, q):
 
     The multipliers (sixth-order Magnus, :func:`rotorlib.stability.floquet`) on the unit circle, in a fixed
     view of half-width 3 (larger ones pinned at its edge, labelled with their modulus), and y(t) over 10
-    periods from y = 1, y' = 0 (DOP853) on a symlog axis, so that growth shows as straight envelopes. Since
-    det Φ = 1 the motion is bounded when ``|tr Φ|`` < 2, grows when ``|tr Φ|`` > 2, and ``|tr Φ|`` = 2 is a transition
-    curve of the Ince-Strutt chart.
+    periods from y = 1, y' = 0 (RK4, :func:`rotorlib.integrate.rk4_system`) on a symlog axis, so that growth
+    shows as straight envelopes. Since det Φ = 1 the motion is bounded when ``|tr Φ|`` < 2, grows when
+    ``|tr Φ|`` > 2, and ``|tr Φ|`` = 2 is a transition curve of the Ince-Strutt chart.
 
     Parameters
     ----------
@@ -121,18 +121,16 @@ def mathieu_explorer(fig, *, a, q):
     -------
     (Axes, Axes)
     """
-    from .. import plotting
-    from ..stability import floquet
-
     a, q = _mathieu_arguments(a, q)
-    result = floquet(_mathieu_system(a, q))
+    system = mathieu_system(a=a, q=q)
+    result = floquet(system)
     trace = float(np.trace(result.transition_matrix))
     if abs(abs(trace) - 2.0) <= 1e-9:
         verdict = "on a transition curve"
     else:
         verdict = "stable (bounded)" if abs(trace) < 2.0 else "unstable"
     t = np.linspace(0.0, MATHIEU_PERIODS * np.pi, 40 * MATHIEU_PERIODS + 1)
-    y = _free_response(lambda s, x: [x[1], -(a - 2.0 * q * np.cos(2.0 * s)) * x[0]], [1.0, 0.0], t)
+    y = _free_response(system, 1.0, 0.0, t)
     title = f"a = {a:g}, q = {q:g}: {verdict}, tr Φ = {trace:.4g}"
     return plotting.floquet_response_frame(fig, result.multipliers, t, y, period=np.pi, xlabel="t",
                                            ylabel="y", title=title, reach=MATHIEU_VIEW,
@@ -145,7 +143,7 @@ def flap_stability_explorer(fig, *, lock_number, advance_ratio, flap_frequency=1
     :meth:`rotorlib.flap.FlappingBlade.floquet` of β'' + C(ψ)β' + K(ψ)β = 0; left its characteristic exponents
     s = ln(Λ)/2π per rev (principal band ``|Im s|`` ≤ 1/2) in a fixed view, with the stability boundary Re s = 0
     and the hover roots -γ/16 ± i√(ν² - (γ/16)²) folded into the band; right β(ψ) over 6 revolutions from
-    β = 0, β' = 1 (DOP853 on the same coefficients). The title gives the largest ``|Λ|`` and whether the
+    β = 0, β' = 1 (RK4 on the same system). The title gives the largest ``|Λ|`` and whether the
     flapping decays. (The multipliers of a well-damped blade, ``|Λ|`` ≈ 0.04, would all sit on the centre of a
     unit circle; their exponents stay apart.)
 
@@ -164,10 +162,6 @@ def flap_stability_explorer(fig, *, lock_number, advance_ratio, flap_frequency=1
     -------
     (Axes, Axes)
     """
-    from .. import _validation as _v
-    from ..flap import FlappingBlade, hover_flap_roots
-    from ..plotting.frames import floquet_exponent_frame
-
     lock_number = _v.bounded(lock_number, "lock_number", 0.0, FLAP_MAX_LOCK, why="real blades: 2-15")
     flap_frequency = _v.bounded(flap_frequency, "flap_frequency", 0.0, FLAP_MAX_FREQUENCY,
                                 why="per rev; about 1-1.2 for the flap mode")
@@ -175,18 +169,14 @@ def flap_stability_explorer(fig, *, lock_number, advance_ratio, flap_frequency=1
     result = blade.floquet()
     largest = float(np.max(np.abs(result.multipliers)))
 
-    def rhs(psi, x):
-        damping, stiffness, _ = blade.coefficients(psi)
-        return [x[1], -float(damping) * x[1] - float(stiffness) * x[0]]
-
     psi = np.linspace(0.0, FLAP_REVOLUTIONS * 2.0 * np.pi, 60 * FLAP_REVOLUTIONS + 1)
-    beta = _free_response(rhs, [0.0, 1.0], psi)
+    beta = _free_response(blade.system().homogeneous(), 0.0, 1.0, psi)
     verdict = "stable" if result.is_stable else "not stable"
     title = (f"γ = {blade.lock_number:g}, μ = {blade.advance_ratio:g}, ν = {blade.flap_frequency:g}: "
              f"max |Λ| = {largest:.4g}, {verdict}")
     hover = hover_flap_roots(blade.lock_number, flap_frequency=blade.flap_frequency)
     hover = hover.real + 1j * ((hover.imag + 0.5) % 1.0 - 0.5)       # folded into the principal band
     xlim, ylim = FLAP_EXPONENT_VIEW
-    return floquet_exponent_frame(fig, result.exponents, psi, beta, period=2.0 * np.pi, marks=hover, band=0.5,
+    return plotting.floquet_exponent_frame(fig, result.exponents, psi, beta, period=2.0 * np.pi, marks=hover, band=0.5,
                                   xlim=xlim, ylim=ylim, xlabel="azimuth ψ [rad]", ylabel="β [rad], β'(0) = 1",
                                   title=title)

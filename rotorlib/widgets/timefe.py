@@ -4,29 +4,20 @@ import warnings
 
 import numpy as np
 
+from .. import _validation as _v
+from .. import plotting
+from ..examples import book_oscillator
+from ..exceptions import ResolutionWarning
+from ..timefe import periodic_response
+
 __all__ = ["time_element_explorer"]
-
-
-def _book_example(n_harmonics):
-    """u'' + 2u' + 3u = sum_{n<=N} (sin n psi + cos n psi) as a PeriodicSystem, and its exact periodic solution."""
-    from ..periodic import PeriodicSystem
-
-    n = np.arange(1, n_harmonics + 1)
-    d = (3 - n**2) ** 2 + 4 * n**2
-    a, b = (3 - n**2 - 2 * n) / d, (3 - n**2 + 2 * n) / d   # harmonic balance, one 2x2 solve per harmonic
-
-    def exact(psi):
-        return np.cos(np.outer(psi, n)) @ a + np.sin(np.outer(psi, n)) @ b
-
-    system = PeriodicSystem(1.0, 2.0, 3.0, lambda p: float(np.sum(np.sin(n * p) + np.cos(n * p))))
-    return system, exact
 
 
 def time_element_explorer(fig, *, n_nodes, n_elements=1, n_harmonics=3, nodes="equispaced"):
     """One frame of the time-element explorer: the book's example u'' + 2u' + 3u = f with periodic conditions.
 
     The forcing is :math:`f = \\sum_{n=1}^{N}(\\sin n\\psi + \\cos n\\psi)` (Eqs. (3.49)-(3.59) for N = 1-3,
-    Eq. (3.15) for N = 5); the exact periodic solution comes from harmonic balance.
+    Eq. (3.15) for N = 5), built by :func:`rotorlib.examples.book_oscillator` with its exact periodic solution.
 
     Parameters
     ----------
@@ -45,12 +36,9 @@ def time_element_explorer(fig, *, n_nodes, n_elements=1, n_harmonics=3, nodes="e
     -------
     (Axes, Axes)
     """
-    from .. import _validation as _v
-    from .. import plotting
-    from ..timefe import ResolutionWarning, periodic_response
-
     n_harmonics = _v.bounded_int(n_harmonics, "n_harmonics", 1, 10)
-    system, exact = _book_example(n_harmonics)
+    example = book_oscillator(n_harmonics=n_harmonics)
+    system, exact = example.system, example.solution
     psi = np.linspace(0.0, 2 * np.pi, 721)
     with warnings.catch_warnings(record=True) as caught:   # shown in the title rather than as a log line
         warnings.simplefilter("always", ResolutionWarning)

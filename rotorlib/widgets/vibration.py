@@ -8,6 +8,18 @@ and :func:`~rotorlib.widgets.scrubber`: it computes with :mod:`rotorlib.vibratio
 import numpy as np
 
 from .. import _validation as _v
+from .. import plotting
+from ..beams import characteristic_roots, mode_shape
+from ..vibration import (
+    amplification_factor,
+    damping_regime,
+    forced_response,
+    free_response,
+    harmonic_response,
+    modal_analysis,
+    phase_angle,
+    two_dof_matrices,
+)
 
 __all__ = ["beam_mode_explorer", "forced_vibration_explorer", "free_vibration_explorer", "two_dof_explorer"]
 
@@ -37,9 +49,6 @@ def free_vibration_explorer(fig, *, damping_ratio, natural_frequency=2 * np.pi, 
     -------
     matplotlib Axes
     """
-    from .. import plotting
-    from ..vibration import damping_regime, free_response
-
     duration = _v.positive(_v.finite_scalar(duration, "duration"), "duration")
     t = np.linspace(0.0, duration, 600)
     x = free_response(t, natural_frequency=natural_frequency, damping_ratio=damping_ratio, x0=x0, v0=v0)
@@ -75,9 +84,6 @@ def forced_vibration_explorer(fig, *, damping_ratio, frequency_ratio, beta_max=3
     -------
     (Axes, Axes)
     """
-    from .. import plotting
-    from ..vibration import amplification_factor, forced_response, phase_angle
-
     frequency_ratio = _v.finite_scalar(frequency_ratio, "frequency_ratio")  # one operating point: scalars
     damping_ratio = _v.finite_scalar(damping_ratio, "damping_ratio")
     beta_max = _v.positive(_v.finite_scalar(beta_max, "beta_max"), "beta_max")
@@ -115,9 +121,6 @@ def two_dof_explorer(fig, *, mass_ratio, stiffness_ratio, points=1500):
     -------
     (Axes, Axes)
     """
-    from .. import plotting
-    from ..vibration import harmonic_response, modal_analysis, two_dof_matrices
-
     points = _v.bounded_int(points, "points", 2, MAX_SAMPLES)
     for name, value in (("mass_ratio", mass_ratio), ("stiffness_ratio", stiffness_ratio)):
         _v.bounded(value, name, 1e-6, 1e6, why="a ratio beyond a million puts the modes outside the plot")
@@ -146,9 +149,6 @@ def beam_mode_explorer(fig, *, boundary, mode):
     -------
     matplotlib Axes
     """
-    from .. import plotting
-    from ..beams import characteristic_roots, mode_shape
-
     mode = _v.bounded_int(mode, "mode", 1, MAX_MODE, why="801 points along the beam resolve no more")
     lam = float(characteristic_roots(boundary, mode)[-1])
     x = np.linspace(0.0, 1.0, 801)
