@@ -12,7 +12,7 @@ export OPENBLAS_NUM_THREADS ?= 1
 
 .PHONY: book test lab bench lint clean setup vendor
 
-setup: $(STAMP) book/_vendor/static/.installed-from-lock
+setup: $(STAMP) book/tools/npm/static/.installed-from-lock
 
 $(STAMP): requirements.txt pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -20,10 +20,10 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	@touch $(STAMP)
 
-book/_vendor/static/.installed-from-lock: book/_vendor/package-lock.json book/vendor.py $(STAMP)
-	$(BIN)/python book/vendor.py
+book/tools/npm/static/.installed-from-lock: book/tools/npm/package-lock.json book/tools/vendor.py $(STAMP)
+	$(BIN)/python book/tools/vendor.py
 
-vendor: book/_vendor/static/.installed-from-lock
+vendor: book/tools/npm/static/.installed-from-lock
 
 # Build the HTML book into _build/html, executing every notebook (--all: a library
 # change must re-execute notebooks whose source did not change); any failing
@@ -34,7 +34,7 @@ vendor: book/_vendor/static/.installed-from-lock
 book: setup
 	@rm -rf _build/html/reports && mkdir -p _build
 	@set -o pipefail; $(BIN)/jupyter-book build . --all --builder html -W --keep-going 2>&1 \
-	  | tee _build/book.log || { $(BIN)/python book/problems.py _build/book.log; exit 1; }
+	  | tee _build/book.log || { $(BIN)/python book/tools/problems.py _build/book.log; exit 1; }
 	@echo "Open _build/html/index.html in a browser."
 
 # Every test: library, doctests, ruff, nbval over every notebook, and the
@@ -53,4 +53,4 @@ lint: setup
 	$(BIN)/ruff check .
 
 clean:
-	rm -rf _build book/_vendor/static book/_vendor/node_modules
+	rm -rf _build book/tools/npm/static book/tools/npm/node_modules

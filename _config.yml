@@ -4,7 +4,7 @@ author: the rotorlib contributors
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, "**/.ipynb_checkpoints", book/_vendor, "**/node_modules", README.md, .pytest_cache, tests, benchmarks]
+exclude_patterns: [_build, .venv, "**/.ipynb_checkpoints", book/tools, "**/node_modules", README.md, .pytest_cache, tests, benchmarks]
 
 execute:
   execute_notebooks: force   # cache mode does not notice library changes
@@ -36,7 +36,7 @@ latex:
 
 sphinx:
   local_extensions:
-    companion: book/_ext
+    companion: book/tools
   extra_extensions:   # the API reference (book/api), rendered from the numpydoc docstrings
     - sphinx.ext.autodoc
     - numpydoc
@@ -48,11 +48,11 @@ sphinx:
     numpydoc_class_members_toctree: false
     autodoc_member_order: bysource
     # Offline pages: MathJax and the widget manager are served from the book
-    # itself (fetched by `python book/vendor.py`), not from CDNs.
-    html_static_path: [book/_vendor/static, book/_css]
-    html_css_files: [companion.css]   # printed check lines wrap (book/_css)
+    # itself (fetched by `python book/tools/vendor.py`), not from CDNs.
+    html_static_path: [book/tools/npm/static, book/tools/css]
+    html_css_files: [companion.css]   # printed check lines wrap (book/tools/css)
     mathjax_path: mathjax/tex-chtml.js
-    nb_ipywidgets_js: {}   # the vendored manager is added by book/_ext/companion.py
+    nb_ipywidgets_js: {}   # the vendored manager is added by book/tools/companion.py
     bibtex_reference_style: author_year
     bibtex_default_style: plain
     html_theme_options:

@@ -50,9 +50,9 @@ parts:
       - file: book/api/index
         sections:
           - file: book/api/vibration
-          - file: book/api/beams
           - file: book/api/aero
           - file: book/api/flap
+          - file: book/api/beams
           - file: book/api/fem
           - file: book/api/periodic
           - file: book/api/integrate
@@ -60,8 +60,9 @@ parts:
           - file: book/api/stability
           - file: book/api/examples
           - file: book/api/rotor
-          - file: book/api/results
+          - file: book/api/exceptions
           - file: book/api/claims
+          - file: book/api/results
           - file: book/api/plotting
           - file: book/api/widgets
   - caption: Back matter

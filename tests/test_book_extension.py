@@ -1,4 +1,4 @@
-"""book/_ext/companion.py: the claims hand-over to the validation report and the per-notebook time limit."""
+"""book/tools/companion.py: the claims hand-over to the validation report and the per-notebook time limit."""
 
 import importlib.util
 import logging
@@ -22,8 +22,8 @@ def _load(name, path):
     return module
 
 
-companion = _load("companion", ROOT / "book" / "_ext" / "companion.py")
-problems = _load("problems", ROOT / "book" / "problems.py")
+companion = _load("companion", ROOT / "book" / "tools" / "companion.py")
+problems = _load("problems", ROOT / "book" / "tools" / "problems.py")
 
 
 def test_the_report_is_read_after_every_other_page():

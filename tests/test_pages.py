@@ -131,3 +131,25 @@ def test_drawings_are_reproduced_by_their_scripts(tmp_path):
     assert [n for n in committed if committed[n] != written[n]] == [], "SVGs that differ from their script's output"
     sources = "".join((ROOT / f"{page}.ipynb").read_text() for page in NOTEBOOKS)
     assert [n for n in committed if n not in sources] == [], "drawings no page shows"
+
+
+def test_api_pages_are_written_by_the_tool():
+    """Every public module has its API page and _toc.yml entry, as book/tools/api_pages.py writes them.
+
+    No page of the reference is written by hand: a new module (or a new constant of a submodule) needs only
+    ``python book/tools/api_pages.py``.
+    """
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("api_pages", ROOT / "book" / "tools" / "api_pages.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    wanted = tool.pages()
+    stale = sorted(str(p.relative_to(ROOT)) for p, text in wanted.items() if not p.exists() or p.read_text() != text)
+    orphans = sorted(p.name for p in (ROOT / "book" / "api").glob("*.md") if p not in wanted)
+    assert stale == [] and orphans == [], (f"API pages out of date {stale}, pages of no module {orphans}: "
+                                           "run `python book/tools/api_pages.py`")
+    import rotorlib
+
+    pages = {p.stem for p in wanted if p.parent.name == "api"} - {"index"}
+    assert pages == {n for n in rotorlib.__all__ if n != "__version__"}

@@ -1,4 +1,4 @@
-"""Print again what made a book build fail: ``python book/problems.py LOG``.
+"""Print again what made a book build fail: ``python book/tools/problems.py LOG``.
 
 ``make book`` keeps the build's output in ``_build/book.log``. A CI log
 often shows only its last lines, where Sphinx says no more than "build
@@ -27,7 +27,7 @@ def problems(log_text):
 
 def main(argv):
     if len(argv) != 2:
-        sys.exit("usage: python book/problems.py _build/book.log")
+        sys.exit("usage: python book/tools/problems.py _build/book.log")
     found, reports = problems(Path(argv[1]).read_text(errors="replace"))
     print(f"\n==== the book build failed: {len(found)} warning or error line(s) ====")
     for line in found:

@@ -3,15 +3,15 @@
 By default a built Jupyter Book loads MathJax, RequireJS and the Jupyter widget
 manager from CDNs: without network the equations stay raw TeX and the widgets
 stay empty. This script installs them with npm from the versions and integrity
-hashes pinned in ``book/_vendor/package-lock.json`` and copies the files the
-pages use into ``book/_vendor/static`` (served through ``html_static_path``,
+hashes pinned in ``book/tools/npm/package-lock.json`` and copies the files the
+pages use into ``book/tools/npm/static`` (served through ``html_static_path``,
 see ``_config.yml``).
 
 They are fetched rather than committed: about 30 MB of third-party files would
 otherwise sit in every clone and every diff, while the lock file already makes
 the fetch reproducible and tamper-evident. Needs Node.js's ``npm``.
 
-Usage: ``python book/vendor.py`` (``make book`` runs it).
+Usage: ``python book/tools/vendor.py`` (``make book`` runs it).
 """
 
 import json
@@ -20,7 +20,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent / "_vendor"
+HERE = Path(__file__).resolve().parent / "npm"
 MODULES = HERE / "node_modules"
 STATIC = HERE / "static"
 STAMP = STATIC / ".installed-from-lock"
