@@ -14,7 +14,13 @@ per page: each computes with rotorlib and hands the numbers to a frame of
 ``rl.widgets.scrubber(rl.widgets.free_vibration_explorer, damping_ratio=[0.0, 0.1, 1.0])``.
 
 ipywidgets is imported by this package only, and only when a widget is built;
-matplotlib only when a figure is drawn.
+matplotlib only when a figure is drawn. The explorers compute with public solvers only (the book's small
+systems come from :mod:`rotorlib.examples`) and import them at module level.
+
+Adding an explorer: write ``name_explorer(fig, *, ...)`` in the module of its area (numpydoc, with the
+ranges it accepts), export it here, give each parameter name that is new to the sliders its symbol in
+:data:`LABELS` (the one vocabulary of the sliders, shared by all explorers), and add an entry to
+``tests/registry/widgets.py``; its API entry is written by ``book/tools/api_pages.py``.
 """
 
 from .aero import FLAP_EXPLORER_CONTROLS, flap_explorer, inflow_explorer
