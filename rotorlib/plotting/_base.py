@@ -1,20 +1,20 @@
-"""Shared style and helpers of the plotting functions."""
+"""Shared style and helpers of the plotting functions (matplotlib is imported only when something is drawn)."""
 
 import numpy as np
-from cycler import cycler
 
 from .. import _validation as _v
 from .._validation import describe
 
-__all__ = ["PALETTE", "STYLE", "style"]
+__all__ = ["PALETTE", "STYLE", "legend", "style"]
 
 #: The colour cycle C0-C6: Okabe & Ito's palette for colour-blind readers (blue, orange, green, vermillion,
 #: reddish purple, sky blue, black), in an order that keeps C3, the companion's highlight, a red.
 PALETTE = ("#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000")
 
-#: rcParams for plots that read well on a projector and in the HTML book.
+#: rcParams for plots that read well on a projector and in the HTML book. The colour cycle is given as the
+#: string matplotlib parses into a cycler, so that building this dict imports neither matplotlib nor cycler.
 STYLE = {
-    "axes.prop_cycle": cycler(color=PALETTE),
+    "axes.prop_cycle": f"cycler(color={list(PALETTE)!r})",
     "figure.figsize": (7.0, 4.0),
     "figure.dpi": 100,
     "savefig.dpi": 100,
@@ -29,20 +29,29 @@ STYLE = {
 
 
 def style():
-    """Apply the companion's plotting style (:data:`STYLE`) to matplotlib."""
+    """Apply the companion's plotting style (:data:`STYLE`) to matplotlib.
+
+    Returns
+    -------
+    None
+    """
     import matplotlib as mpl
 
     mpl.rcParams.update(STYLE)
 
 
 def _axes(ax, *, polar=False):
-    """``ax``, or new Axes when it is None; anything but a matplotlib Axes is refused by name."""
+    """``ax``, or new Axes when it is None; anything but a matplotlib Axes is refused by name.
+
+    A new figure is laid out by matplotlib's constrained layout, which makes room for a legend
+    placed beside the Axes (see :func:`legend`).
+    """
     from matplotlib.axes import Axes
 
     if ax is None:
         import matplotlib.pyplot as plt
 
-        _, ax = plt.subplots(subplot_kw={"projection": "polar"} if polar else None)
+        _, ax = plt.subplots(subplot_kw={"projection": "polar"} if polar else None, layout="constrained")
     if not isinstance(ax, Axes):
         raise TypeError(f"ax must be a matplotlib Axes (or None for a new figure), got {describe(ax)}")
     if polar and ax.name != "polar":
@@ -50,18 +59,23 @@ def _axes(ax, *, polar=False):
     return ax
 
 
-def _pair(ax, *, figsize=(11.0, 3.8)):
-    """``ax`` as two Axes side by side, or a new figure's pair when it is None; anything else refused by name."""
+def _axes_pair(ax, *, rows=1, figsize=(11.0, 3.8), sharex=False, what="(or None for a new figure)"):
+    """``ax`` as two Axes, or a new figure's pair (``rows`` = 1: side by side, 2: stacked) when it is None."""
     from matplotlib.axes import Axes
 
     if ax is None:
         import matplotlib.pyplot as plt
 
-        _, ax = plt.subplots(1, 2, figsize=figsize)
+        _, ax = plt.subplots(rows, 3 - rows, figsize=figsize, sharex=sharex, layout="constrained")
     if isinstance(ax, Axes) or len(np.shape(ax)) != 1 or np.size(ax) != 2 or not all(
             isinstance(a, Axes) for a in ax):
-        raise TypeError(f"ax must be a pair of matplotlib Axes (or None for a new figure), got {describe(ax)}")
+        raise TypeError(f"ax must be a pair of matplotlib Axes {what}, got {describe(ax)}")
     return ax[0], ax[1]
+
+
+def _pair(ax, *, figsize=(11.0, 3.8)):
+    """``ax`` as two Axes side by side, or a new figure's pair when it is None; anything else refused by name."""
+    return _axes_pair(ax, figsize=figsize)
 
 
 def _figure(fig):
@@ -71,6 +85,18 @@ def _figure(fig):
     if not isinstance(fig, FigureBase):
         raise TypeError(f"fig must be a matplotlib Figure, got {describe(fig)}")
     return fig
+
+
+def _record(value, name, fields, example):
+    """``value`` if it has every attribute in ``fields`` (a duck-typed result record); refused by name otherwise.
+
+    ``example`` says what to pass, e.g. ``"a BeamModes (from RotatingBeam.modes)"``; the TypeError names the
+    argument, what it should be, what it got and the first attribute it lacks.
+    """
+    missing = next((f for f in fields if not hasattr(value, f)), None)
+    if missing is not None:
+        raise TypeError(f"{name} must be {example}, got {describe(value)} (it has no attribute {missing!r})")
+    return value
 
 
 def _data(value, name, *, ndim=1, like=None, finite=True):
@@ -89,6 +115,14 @@ def _data(value, name, *, ndim=1, like=None, finite=True):
     return array
 
 
+def _limits(value, name):
+    """A view (low, high) with low < high, refused by name otherwise."""
+    pair = _v.as_float_array(value, name)
+    if pair.shape != (2,) or not pair[0] < pair[1]:
+        raise ValueError(f"{name} must be a pair (low, high) with low < high, got {value!r}")
+    return pair
+
+
 def _signed(value):
     """``value`` to 3 significant digits, with a true minus sign (U+2212) rather than a hyphen."""
     return f"{value:.3g}".replace("-", "\N{MINUS SIGN}")
@@ -101,17 +135,47 @@ def _text(value, name):
     return value
 
 
-def _instance(value, cls, name):
-    if not isinstance(value, cls):
-        raise TypeError(f"{name} must be a {cls.__module__}.{cls.__name__}, got {describe(value)}")
-    return value
-
-
 def _finish_shapes(ax, *, ylabel, title):
     """Common frame of the mode-shape plots: zero line, labels, legend."""
     ax.axhline(0.0, color="0.3", lw=0.8)
     ax.set_xlabel("x / L")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
-    ax.legend(fontsize="small")
+    legend(ax)
     return ax
+
+
+def legend(ax, *, where="right", **options):
+    """Draw the legend of ``ax`` where rotorlib's plots put theirs: outside the data, beside the Axes.
+
+    Use it after adding curves to an Axes a rotorlib plot returned, so the page needs no placement of its own.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        The Axes whose labelled artists the legend lists.
+    where : {"right", "below", "inside"}, optional
+        Beside the Axes (top-aligned, the default), centred under it, or inside it (``loc`` from
+        ``options``, matplotlib's "best" by default).
+    **options
+        Passed to :meth:`matplotlib.axes.Axes.legend` (``ncol``, ``fontsize``, ...); they override the placement.
+
+    Returns
+    -------
+    matplotlib.legend.Legend
+    """
+    from matplotlib.axes import Axes
+
+    if not isinstance(ax, Axes):
+        raise TypeError(f"ax must be a matplotlib Axes, got {describe(ax)}")
+    options.setdefault("fontsize", "small")
+    if where == "right":
+        options.setdefault("loc", "upper left")
+        options.setdefault("bbox_to_anchor", (1.02, 1.0))
+        options.setdefault("borderaxespad", 0.0)
+    elif where == "below":
+        options.setdefault("loc", "upper center")
+        options.setdefault("bbox_to_anchor", (0.5, -0.18))
+    elif where != "inside":
+        raise ValueError(f"where must be 'right', 'below' or 'inside', got {describe(where)}")
+    return ax.legend(**options)

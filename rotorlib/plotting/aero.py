@@ -72,3 +72,71 @@ def disk_map(func, *, ax=None, title=None, label=None, levels=21, points=(41, 14
     if title:
         ax.set_title(title, pad=18)
     return ax
+
+
+def inflow_frame(fig, inflow, *, title=None):
+    """λ(r, ψ) of a linear inflow over the disk, on the fixed colour scale of the inflow explorer.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one polar Axes is added).
+    inflow : rotorlib.results.LinearInflow
+        What to draw.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes (polar)
+    """
+    from ..results import LinearInflow
+
+    fig = _figure(fig)
+    _instance(inflow, LinearInflow, "inflow")
+    _text(title, "title")
+    ax = fig.add_subplot(projection="polar")
+    return disk_map(inflow, ax=ax, label="λ", levels=np.linspace(-0.02, 0.12, 29), title=title)
+
+
+def flap_frame(fig, psi, flap, harmonics, *, title=None):
+    """β(ψ) over one revolution (left) and bars of its first harmonics (right), in degrees.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    psi : array_like, shape (n,)
+        Azimuth, rad.
+    flap : array_like, shape (n,)
+        β(ψ), rad.
+    harmonics : dict of str -> float
+        Bar label -> coefficient in rad (e.g. ``{"β0": ..., "β1c": ...}``).
+    title : str, optional
+        Title of the left Axes.
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    fig = _figure(fig)
+    psi = _data(psi, "psi")
+    flap = _data(flap, "flap", like=("psi", psi))
+    if not isinstance(harmonics, dict) or not harmonics or not all(isinstance(k, str) for k in harmonics):
+        raise TypeError(f"harmonics must be a non-empty dict of label -> coefficient, got {describe(harmonics)}")
+    values = np.degrees([_v.finite_scalar(v, f"harmonics[{k!r}]") for k, v in harmonics.items()])
+    _text(title, "title")
+    ax_t, ax_h = fig.subplots(1, 2, gridspec_kw={"width_ratios": [2, 1]})
+    ax_t.plot(np.degrees(psi), np.degrees(flap))
+    ax_t.set_xticks([0, 90, 180, 270, 360])
+    ax_t.set_ylim(-12, 12)
+    ax_t.set_xlabel("azimuth ψ [deg]")
+    ax_t.set_ylabel("flap angle β [deg]")
+    if title:
+        ax_t.set_title(title, fontsize="medium")
+    ax_h.bar(list(harmonics), values, color=[f"C{i % 10}" for i in range(values.size)])
+    ax_h.set_ylim(-12, 12)
+    ax_h.axhline(0, color="0.3", lw=0.8)
+    ax_h.set_ylabel("deg")
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9, wspace=0.3)
+    return ax_t, ax_h

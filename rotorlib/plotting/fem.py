@@ -72,3 +72,42 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.08, 1.0))
     return ax
 
+
+def rotating_beam_frame(fig, modes, *, errors=None, title=None):
+    """The mode shapes of a rotating beam at one speed, each labelled with its frequency (and error).
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one Axes is added).
+    modes : rotorlib.results.BeamModes
+        What to draw.
+    errors : array_like, shape (n_modes,), optional
+        A relative frequency error per mode, added to the legend.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    from ..results import BeamModes
+
+    fig = _figure(fig)
+    _instance(modes, BeamModes, "modes")
+    n_modes = modes.shapes.shape[1]
+    errors = None if errors is None else _data(errors, "errors")
+    if errors is not None and errors.shape != (n_modes,):
+        raise ValueError(f"errors must have one entry per mode ({n_modes}), got shape {errors.shape}")
+    _text(title, "title")
+    ax = fig.add_subplot()
+    beam_mode_shapes(modes, ax=ax)
+    if errors is not None:
+        for line, err in zip(ax.get_lines()[:n_modes], errors, strict=True):
+            line.set_label(f"{line.get_label()}, error {err:.1e}")
+    ax.set_ylim(-1.1, 1.1)
+    if title:
+        ax.set_title(title, fontsize="medium")
+    ax.legend(fontsize="small", loc="lower left")
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9)
+    return ax

@@ -101,3 +101,188 @@ def rotor_loads(loads, *, ax=None, n_harmonics=12):
     # an opaque box: the grey lines at multiples of the blade number must not run through the text
     right.legend(fontsize="small", frameon=True, facecolor="white", edgecolor="none", framealpha=1.0)
     return left, right
+
+
+def hover_stability_frame(fig, lock_numbers, loci, damping_ratios, roots, *, lock_number, rigid_loci=None,
+                          rigid_damping=None, rigid_roots=None, xlim=(-2.2, 0.2), ylim=(-0.1, 1.4), zoom=None,
+                          title=None):
+    """Hover roots against the Lock number: the root plane (left) and each mode's damping ratio (right).
+
+    Left, the loci of a γ sweep as faint lines, the roots at one γ as crosses and, when given, the rigid-blade
+    equivalent (locus dashed, roots as open circles), in a fixed view (the lower half-plane mirrors the upper
+    one); with ``zoom``, an inset in the plane's left half repeats its lowest strip (the first mode, squashed
+    when the view holds the higher modes too) over the same real-axis view. Right, the damping ratio of each
+    mode along the sweep, the rigid one dashed, the chosen γ marked.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    lock_numbers : array_like, shape (m,)
+        γ of the sweep.
+    loci : array_like of complex, shape (m, k)
+        The roots per rev along the sweep, one column per branch.
+    damping_ratios : array_like, shape (m, n)
+        ζ of each mode along the sweep, one column per mode.
+    roots : array_like of complex, shape (p,)
+        The roots per rev at ``lock_number`` (crosses).
+    lock_number : float
+        The chosen γ (a vertical line in the damping panel).
+    rigid_loci : array_like of complex, shape (m, j), optional
+        The rigid-blade roots along the sweep (dashed).
+    rigid_damping : array_like, shape (m,), optional
+        The rigid blade's damping ratio along the sweep (dashed).
+    rigid_roots : array_like of complex, shape (q,), optional
+        The rigid-blade roots at ``lock_number`` (open circles).
+    xlim, ylim : (float, float), optional
+        The fixed view of the root plane, per rev.
+    zoom : (float, float), optional
+        The Im s view of the inset, per rev, inside ``ylim``; None for no inset.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    (Axes, Axes)
+        The root plane (its inset, if any, is in its ``child_axes``) and the damping panel.
+    """
+    fig = _figure(fig)
+    gammas = _data(lock_numbers, "lock_numbers")
+    m = ("lock_numbers", gammas.shape[0])
+    loci = _complex_data(loci, "loci", ndim=2, rows=m)
+    zeta = _data(damping_ratios, "damping_ratios", ndim=2, like=("lock_numbers", gammas))
+    roots = _complex_data(roots, "roots")
+    here = _v.finite_scalar(lock_number, "lock_number")
+    rigid_loci = None if rigid_loci is None else _complex_data(rigid_loci, "rigid_loci", ndim=2, rows=m)
+    rigid_zeta = None if rigid_damping is None else _data(rigid_damping, "rigid_damping", like=("lock_numbers", gammas))
+    rigid_roots = None if rigid_roots is None else _complex_data(rigid_roots, "rigid_roots")
+    xlim, ylim = _limits(xlim, "xlim"), _limits(ylim, "ylim")
+    if zoom is not None:
+        zoom = _limits(zoom, "zoom")
+        if zoom[0] < ylim[0] or zoom[1] > ylim[1]:
+            raise ValueError(f"zoom must lie inside ylim {tuple(ylim)!r} (the inset enlarges part of the view), "
+                             f"got {tuple(zoom)!r}")
+    _text(title, "title")
+    ax_s, ax_z = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1]})
+
+    def plane(ax, labels):
+        ax.axhline(0.0, color="0.7", lw=0.6)
+        ax.axvline(0.0, color="C3", lw=1.0)
+        for j in range(loci.shape[1]):
+            ax.plot(loci[:, j].real, loci[:, j].imag, color="C0", lw=1.2, alpha=0.45,
+                    label=f"elastic, γ = {gammas.min():g}-{gammas.max():g}" if labels and j == 0 else None)
+        if rigid_loci is not None:
+            for j in range(rigid_loci.shape[1]):
+                ax.plot(rigid_loci[:, j].real, rigid_loci[:, j].imag, "--", color="0.45", lw=1.0, alpha=0.7,
+                        label="rigid equivalent" if labels and j == 0 else None)
+        if rigid_roots is not None:
+            ax.plot(rigid_roots.real, rigid_roots.imag, "o", mfc="none", ms=10, mew=1.5, color="0.35",
+                    label=f"rigid at γ = {here:g}" if labels else None)
+        ax.plot(roots.real, roots.imag, "x", ms=8, mew=2, color="C3" if (roots.real > 0).any() else "C0",
+                label=f"elastic at γ = {here:g}" if labels else None)
+        ax.set_xlim(*xlim)
+
+    plane(ax_s, True)
+    ax_s.set_ylim(*ylim)
+    ax_s.set_xlabel("Re s [per rev]")
+    ax_s.set_ylabel("Im s [per rev]")
+    ax_s.legend(fontsize="small", loc="upper left")
+    if zoom is not None:      # below the legend, left of the higher modes' loci (Re s > -1.1 in the default view)
+        ax_in = ax_s.inset_axes([0.04, 0.13, 0.42, 0.5])
+        plane(ax_in, False)
+        ax_in.set_ylim(*zoom)
+        ax_in.tick_params(labelsize="small", length=2, pad=1)
+        ax_in.text(0.03, 0.95, "enlarged", transform=ax_in.transAxes, fontsize="small", va="top")
+    for k in range(zeta.shape[1]):
+        ax_z.plot(gammas, zeta[:, k], color=f"C{k % 10}", lw=1.5, label=f"mode {k + 1}")
+    if rigid_zeta is not None:
+        ax_z.plot(gammas, rigid_zeta, "--", color="0.4", lw=1.2, label="rigid, γ/16ν")
+    ax_z.axvline(here, color="0.3", lw=0.8, ls=":")
+    top = max(1.0, 1.05 * float(np.max(zeta)), 1.05 * float(np.max(rigid_zeta)) if rigid_zeta is not None else 0.0)
+    ax_z.set_xlim(gammas.min(), gammas.max() if gammas.max() > gammas.min() else gammas.min() + 1.0)
+    ax_z.set_ylim(min(0.0, float(np.min(zeta))), top)
+    ax_z.set_xlabel("Lock number γ")
+    ax_z.set_ylabel("damping ratio ζ")
+    ax_z.legend(fontsize="small", loc="upper left")
+    if title:
+        fig.suptitle(title, fontsize="medium")
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.88, wspace=0.25)
+    return ax_s, ax_z
+
+
+def forward_flight_frame(fig, psi, tip, amplitudes, *, message=None, ylim=(-0.05, 0.15), amplitude_range=(1e-8, 1.0),
+                         title=None):
+    """The tip deflection over one revolution (left) and its harmonic amplitudes (right, log scale).
+
+    With ``message`` (and no data) both panels keep their fixed views and the message is written across them:
+    a frame for controls that have no solution.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    psi : array_like, shape (n,) or None
+        Azimuths ψ (rad) of the curve; None with ``message``.
+    tip : array_like, shape (n,) or None
+        The tip deflection w(R, ψ)/R at ``psi``; None with ``message``.
+    amplitudes : array_like, shape (h + 1,) or None
+        The amplitude of each harmonic 0, 1, ..., h per rev (the mean's magnitude first), each ≥ 0; None with
+        ``message``.
+    message : str, optional
+        Drawn instead of the data.
+    ylim : (float, float), optional
+        The fixed view of the deflection axis.
+    amplitude_range : (float, float), optional
+        The fixed view of the amplitude axis (log scale), both positive.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    from matplotlib.ticker import NullFormatter
+
+    fig = _figure(fig)
+    if message is not None:
+        _text(message, "message")
+        for value, name in ((psi, "psi"), (tip, "tip"), (amplitudes, "amplitudes")):
+            if value is not None:
+                raise ValueError(f"{name} must be None when message is given (a frame shows data or a message)")
+    else:
+        psi = _data(psi, "psi")
+        tip = _data(tip, "tip", like=("psi", psi))
+        amplitudes = _v.nonnegative(_data(amplitudes, "amplitudes"), "amplitudes")
+    ylim = _limits(ylim, "ylim")
+    low, high = _limits(amplitude_range, "amplitude_range")
+    if low <= 0:
+        raise ValueError(f"amplitude_range must be positive (a log axis), got {amplitude_range!r}")
+    _text(title, "title")
+    ax_t, ax_h = fig.subplots(1, 2, gridspec_kw={"width_ratios": [3, 2]})
+    ax_h.set_yscale("log")
+    if message is None:
+        ax_t.plot(np.degrees(psi), tip, color="C0", lw=1.5)
+        n = np.arange(amplitudes.size)
+        ax_h.bar(n, np.where(amplitudes > 0, amplitudes, np.nan), color=[f"C{k % 10}" for k in n], bottom=low)
+        ax_h.set_xticks(n)
+    else:
+        for ax in (ax_t, ax_h):
+            ax.text(0.5, 0.5, message, transform=ax.transAxes, ha="center", va="center", wrap=True,
+                    fontsize="small", color="C3")
+        ax_h.set_xticks(range(7))
+    ax_t.set_xticks(range(0, 361, 90))
+    ax_t.set_xlim(0, 360)
+    ax_t.set_ylim(*ylim)
+    ax_t.set_xlabel("azimuth ψ [deg]")
+    ax_t.set_ylabel("tip deflection w(R, ψ)/R")
+    ax_h.set_ylim(low, high)
+    decades = np.arange(np.ceil(np.log10(low)), np.floor(np.log10(high)) + 1)
+    step = max(1, int(np.ceil(decades.size / 6)))
+    ax_h.set_yticks(10.0 ** decades[::step], labels=[f"1e{int(d)}" for d in decades[::step]])  # no mathtext: fast
+    ax_h.yaxis.set_minor_formatter(NullFormatter())
+    ax_h.set_xlabel("harmonic [per rev]")
+    ax_h.set_ylabel("amplitude of w(R)/R")
+    if title:
+        fig.suptitle(title, fontsize="medium")
+    fig.subplots_adjust(left=0.09, right=0.98, bottom=0.15, top=0.88, wspace=0.3)
+    return ax_t, ax_h

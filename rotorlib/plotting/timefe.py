@@ -50,3 +50,57 @@ def time_fe_response(response, *, ax=None, velocity=False):
     ax.set_title(f"{kind}: {response.n_elements} element(s) × {response.n_nodes} {response.nodes} nodes")
     ax.legend(fontsize="small")
     return ax
+
+
+def time_element_frame(fig, psi, exact, approximate, node_times, node_values, *, title=None):
+    """A time-element solution against the exact one over one period (left) and its error (right, log scale).
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    psi : array_like, shape (n,)
+        Times ψ (rad) of the curves.
+    exact, approximate : array_like, shape (n,)
+        The exact solution and the time-element one at ``psi``; ``approximate`` None when the solver refused
+        (only the exact curve is drawn, and the error panel says so).
+    node_times, node_values : array_like, shape (m,)
+        The element nodes and the solution there (drawn as dots); ignored when ``approximate`` is None.
+    title : str, optional
+        Title of the left Axes.
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    fig = _figure(fig)
+    psi = _data(psi, "psi")
+    exact = _data(exact, "exact", like=("psi", psi))
+    if approximate is not None:
+        approximate = _data(approximate, "approximate", like=("psi", psi))
+        node_times = _data(node_times, "node_times")
+        node_values = _data(node_values, "node_values", like=("node_times", node_times))
+    _text(title, "title")
+    ax_u, ax_e = fig.subplots(1, 2, gridspec_kw={"width_ratios": [3, 2]})
+    ax_u.plot(psi, exact, color="0.6", lw=4, label="exact")
+    if approximate is not None:
+        ax_u.plot(psi, approximate, "C0", lw=1.2, label="time elements")
+        ax_u.plot(node_times, node_values, "C0o", ms=3)
+    ax_u.set_ylim(-1.2, 1.2)
+    ax_u.set_xlabel("ψ [rad]")
+    ax_u.set_ylabel("u")
+    ax_u.legend(fontsize="small", loc="upper right")
+    if title:
+        ax_u.set_title(title, fontsize="medium")
+    if approximate is not None:
+        ax_e.semilogy(psi, np.maximum(np.abs(approximate - exact), 1e-17), "C3", lw=1)
+    else:
+        ax_e.set_yscale("log")
+        ax_e.set_xlim(psi[0], psi[-1])
+        ax_e.text(0.5, 0.5, "no answer:\nthe elements cannot\nfollow the response", transform=ax_e.transAxes,
+                  ha="center", va="center", fontsize="small")
+    ax_e.set_ylim(1e-16, 10)
+    ax_e.set_xlabel("ψ [rad]")
+    ax_e.set_ylabel("|error|")
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9, wspace=0.3)
+    return ax_u, ax_e

@@ -190,3 +190,206 @@ def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
     for r, phi in enumerate(shapes, start=1):
         ax.plot(x / length, phi, label=f"mode {r}, βL = {roots[r - 1]:.4f}")
     return _finish_shapes(ax, ylabel="φ(x)", title=f"{boundary} beam")
+
+
+def free_vibration_frame(fig, t, x, *, envelope=None, ylim=None, title=None):
+    """x(t) of a free vibration, with its decay envelope ±A e^{-ζω_n t} when given.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one Axes is added).
+    t : array_like, shape (n,)
+        Times in s.
+    x : array_like, shape (n,)
+        The displacement.
+    envelope : array_like, shape (n,), optional
+        The positive envelope; it is drawn as ±envelope.
+    ylim : (float, float), optional
+        Limits of the displacement axis (default: from the data).
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    fig = _figure(fig)
+    t = _data(t, "t")
+    x = _data(x, "x", like=("t", t))
+    env = None if envelope is None else _data(envelope, "envelope", like=("t", t))
+    ylim = None if ylim is None else _limits(ylim, "ylim")
+    _text(title, "title")
+    ax = fig.add_subplot()
+    ax.plot(t, x, label="x(t)")
+    if env is not None:
+        ax.plot(t, env, "--", color="0.5", lw=1, label="envelope $\\pm Ae^{-\\zeta\\omega_n t}$")
+        ax.plot(t, -env, "--", color="0.5", lw=1)
+    ax.axhline(0.0, color="0.4", lw=0.8)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("x")
+    if title:
+        ax.set_title(title)
+    ax.legend(loc="upper right", fontsize="small")
+    fig.subplots_adjust(left=0.1, right=0.97, bottom=0.16, top=0.9)
+    return ax
+
+
+def forced_vibration_frame(fig, beta, amplification, t, x, *, frequency_ratio, damping_ratio, steady_amplitude,
+                           phase):
+    """D(β) with the operating point marked (left) and the response from rest against ±D (right).
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    beta : array_like, shape (n,)
+        Frequency ratios of the D(β) curve.
+    amplification : array_like, shape (n,)
+        D at ``beta`` (infinities, at undamped resonance, are drawn as gaps).
+        Every other array here must be finite.
+    t : array_like, shape (m,)
+        Times, in natural periods.
+    x : array_like, shape (m,)
+        Response over the static deflection.
+    frequency_ratio, damping_ratio : float
+        β ≥ 0 and ζ ≥ 0 of the operating point (marked, and named in the titles).
+    steady_amplitude : float
+        D at the operating point (may be infinite).
+    phase : float
+        Phase lag φ at the operating point, rad, in [0, π].
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    fig = _figure(fig)
+    beta = _data(beta, "beta")
+    d_curve = _data(amplification, "amplification", like=("beta", beta), finite=False)
+    t = _data(t, "t")
+    x = _data(x, "x", like=("t", t))
+    b_here = _v.nonnegative(_v.finite_scalar(frequency_ratio, "frequency_ratio"), "frequency_ratio")
+    z_here = _v.nonnegative(_v.finite_scalar(damping_ratio, "damping_ratio"), "damping_ratio")
+    phi = _v.bounded(phase, "phase", 0.0, np.pi, unit=" rad")
+    if isinstance(steady_amplitude, bool) or isinstance(steady_amplitude, (str, bytes)) or np.ndim(steady_amplitude):
+        raise TypeError(f"steady_amplitude must be a real scalar, got {describe(steady_amplitude)}")
+    d_here = float(_v.real_array(steady_amplitude, "steady_amplitude"))
+    if np.isnan(d_here) or d_here < 0:
+        raise ValueError(f"steady_amplitude must be non-negative (inf at undamped resonance), got {d_here!r}")
+    ax_d, ax_t = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.4]})
+    ax_d.plot(beta, d_curve)
+    ax_d.plot([b_here], [min(d_here, 9.5)], "o", color="C3")
+    ax_d.set_ylim(0.0, 10.0)
+    ax_d.set_xlabel("β = ω/ω$_n$")
+    ax_d.set_ylabel("D")
+    ax_d.set_title(f"D = {d_here:.3g},  φ = {np.degrees(phi):.0f}°", fontsize="medium")
+    ax_t.plot(t, x, label="x(t) from rest")
+    if np.isfinite(d_here):
+        ax_t.axhline(d_here, ls="--", color="C3", lw=1, label="steady amplitude ±D")
+        ax_t.axhline(-d_here, ls="--", color="C3", lw=1)
+    lim = max(1.2 * float(np.max(np.abs(x))), 1.5)
+    if np.isfinite(2.5 * lim):
+        ax_t.set_ylim(-lim, 1.45 * lim)  # headroom for the legend
+    ax_t.set_xlabel("time t [periods of ω$_n$]")
+    ax_t.set_ylabel("x / x$_s$")
+    ax_t.set_title(f"ζ = {z_here:.2f}, β = {b_here:.2f}", fontsize="medium")
+    ax_t.legend(loc="upper left", ncol=2, fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.22)  # cheaper than tight_layout
+    return ax_d, ax_t
+
+
+def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, title=None):
+    """Mode shapes (left) and steady amplitude of each mass against frequency (right, log scale).
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (two Axes are added).
+    modal : rotorlib.results.ModalAnalysis
+        The two modes; their natural frequencies are marked on the right.
+    frequencies : array_like, shape (n,)
+        Forcing frequencies.
+    amplitudes : array_like, shape (n, 2)
+        ``|X1|`` and ``|X2|`` at ``frequencies``.
+    anti_resonance : float, optional
+        A frequency to mark (where the forced mass stands still).
+    title : str, optional
+        Title of the right Axes.
+
+    Returns
+    -------
+    (Axes, Axes)
+    """
+    from ..results import ModalAnalysis
+
+    fig = _figure(fig)
+    _instance(modal, ModalAnalysis, "modal")
+    w = _data(frequencies, "frequencies")
+    amp = _data(amplitudes, "amplitudes", ndim=2, like=("frequencies", w))
+    if amp.shape[1] != 2:
+        raise ValueError(f"amplitudes must have shape ({w.size}, 2), one column per mass, got {amp.shape}")
+    w_anti = None if anti_resonance is None else _v.finite_scalar(anti_resonance, "anti_resonance")
+    _text(title, "title")
+    ax_m, ax_f = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 2]})
+    mode_components(modal, ax=ax_m, labels=["m1", "m2"])
+    ax_m.legend(fontsize="small")
+    ax_f.semilogy(w, amp[:, 0], label="|X1|, mass 1 (forced)")
+    ax_f.semilogy(w, amp[:, 1], label="|X2|, mass 2")
+    for wn in modal.frequencies:
+        ax_f.axvline(wn, color="0.5", ls=":", lw=1)
+    if w_anti is not None:
+        ax_f.axvline(w_anti, color="C0", ls="--", lw=1, label=f"anti-resonance √(k2/m2) = {w_anti:.3g}")
+    ax_f.set_ylim(1e-3, 1e3)
+    ax_f.set_xlabel("ω / √(k1/m1)")
+    ax_f.set_ylabel("amplitude / (P1/k1)")
+    if title:
+        ax_f.set_title(title, fontsize="medium")
+    ax_f.legend(loc="upper right", fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.25)
+    return ax_m, ax_f
+
+
+def beam_mode_frame(fig, x, shape, curvature, *, nodes=(), title=None):
+    """One beam mode: its shape, its scaled curvature (the bending moment) and its interior nodes.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure
+        Drawn into (one Axes is added).
+    x : array_like, shape (n,)
+        Positions over the length, x/L.
+    shape : array_like, shape (n,)
+        φ(x).
+    curvature : array_like, shape (n,)
+        φ''(x)/β², drawn dashed.
+    nodes : array_like, optional
+        x/L of the interior nodes, marked on the axis.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    fig = _figure(fig)
+    x = _data(x, "x")
+    phi = _data(shape, "shape", like=("x", x))
+    kappa = _data(curvature, "curvature", like=("x", x))
+    nodes = _v.real_array(nodes, "nodes")
+    if nodes.ndim != 1:
+        raise ValueError(f"nodes must be a 1-D array of positions, got shape {nodes.shape}")
+    _text(title, "title")
+    ax = fig.add_subplot()
+    ax.plot(x, phi, label="φ(x)")
+    ax.plot(x, kappa, "--", lw=1.2, label="φ''(x) / β²  (bending moment)")
+    ax.plot(nodes, np.zeros(nodes.size), "o", color="C3", label=f"{nodes.size} interior nodes")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.set_ylim(-2.6, 3.2)
+    ax.set_xlabel("x / L")
+    if title:
+        ax.set_title(title, fontsize="medium")
+    ax.legend(loc="upper left", ncol=3, fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9)
+    return ax
