@@ -27,12 +27,16 @@ Meirovitch, *Fundamentals of Vibrations* (2002), Section 8.9.
 Blevins, *Formulas for Natural Frequency and Mode Shape* (1979), Table 8-1.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.optimize import brentq
 
 from . import _validation as _v
+from . import plotting
 
-__all__ = ["BOUNDARIES", "MAX_MODES", "asymptotic_roots", "characteristic_roots", "mode_shape", "natural_frequencies"]
+__all__ = ["BOUNDARIES", "MAX_MODES", "UniformBeamModes", "asymptotic_roots", "characteristic_roots", "mode_shape",
+           "natural_frequencies", "uniform_modes"]
 
 #: Highest mode number (and largest ``n_modes``) accepted: beyond it βL ~ 3e4 and the shapes are not resolved
 #: by any plot or quadrature a reader would use, while 10⁶ roots would take minutes.
@@ -296,3 +300,85 @@ def mode_shape(boundary, mode, x, *, length, derivative=0):
         raise ValueError(f"the {derivative}th derivative overflows the float range: length={length!r} is too small "
                          "for these units")
     return value
+
+
+#: Points along the beam accepted by :func:`uniform_modes` (a smooth curve needs a few hundred).
+MAX_POINTS = 100_000
+
+
+@dataclass(frozen=True, eq=False)
+class UniformBeamModes:
+    """The first elastic mode shapes of a uniform beam, sampled along it (from :func:`uniform_modes`).
+
+    Attributes
+    ----------
+    boundary : str
+        One of :data:`BOUNDARIES`.
+    length : float
+        L.
+    x : ndarray, shape (n,)
+        Positions from 0 to L (same unit as L).
+    shapes : ndarray, shape (n, k)
+        φ_r(x) of modes 1 to k, one column each, unit mean square (see :func:`mode_shape`).
+    roots : ndarray, shape (k,)
+        βL of each mode (dimensionless).
+    """
+
+    boundary: str
+    length: float
+    x: np.ndarray
+    shapes: np.ndarray
+    roots: np.ndarray
+
+    def plot(self, ax=None):
+        """Draw the shapes against x/L (Figs. 1.10, 1.12, 1.14) with :func:`rotorlib.plotting.beam_modes`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Where to draw (default: a new figure).
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        return plotting.beam_modes(self, ax=ax)
+
+
+def uniform_modes(boundary, n_modes=3, *, length=1.0, points=401):
+    """The first ``n_modes`` elastic mode shapes of a uniform beam at ``points`` equally spaced positions.
+
+    Parameters
+    ----------
+    boundary : str
+        One of :data:`BOUNDARIES`.
+    n_modes : int, optional
+        Number of modes, 1 to 50 (more curves than that cannot be told apart in a plot).
+    length : float, optional
+        L, positive.
+    points : int, optional
+        Positions along the beam, 2 to :data:`MAX_POINTS`.
+
+    Returns
+    -------
+    UniformBeamModes
+        ``x`` from 0 to L, ``shapes`` of unit mean square, ``roots`` βL.
+
+    References
+    ----------
+    Ganguli & Panchore (2016), Eqs. (1.37)-(1.44), Figs. 1.10, 1.12, 1.14.
+
+    Examples
+    --------
+    >>> modes = uniform_modes("clamped-free", 2, points=3)
+    >>> round(float(modes.shapes[-1, 0]), 6)   # tip of the first cantilever mode
+    2.0
+    """
+    n_modes = _v.bounded_int(n_modes, "n_modes", 1, 50, why="more curves cannot be told apart")
+    points = _v.bounded_int(points, "points", 2, MAX_POINTS)
+    length = _v.positive(_v.finite_scalar(length, "length"), "length")
+    roots = characteristic_roots(boundary, n_modes)
+    x = np.linspace(0.0, length, points)
+    shapes = np.column_stack([mode_shape(boundary, r, x, length=length) for r in range(1, n_modes + 1)])
+    return UniformBeamModes(boundary=_boundary(boundary), length=float(length), x=x, shapes=shapes,
+                            roots=np.asarray(roots, dtype=float))

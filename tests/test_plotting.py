@@ -1,6 +1,10 @@
 """rotorlib.plotting: one axes keyword everywhere, frames that draw exactly what they are given, named refusals."""
 
 import inspect
+import os
+import subprocess
+import sys
+import types
 
 import numpy as np
 import pytest
@@ -93,7 +97,54 @@ def test_named_refusals():
     with pytest.raises(ValueError, match="ax must be a polar Axes"):
         rl.plotting.disk_map(lambda r, psi: r, ax=fig.add_subplot())
     with pytest.raises(ValueError, match=r"n_modes must be an integer in \[1, 50\]"):
-        rl.plotting.beam_modes("clamped-free", 10**6, ax=fig.add_subplot())
+        rl.beams.uniform_modes("clamped-free", 10**6)
+    with pytest.raises(ValueError, match="where must be 'right', 'below' or 'inside'"):
+        rl.plotting.legend(ax=fig.add_subplot(), where="top")
+
+
+def test_plotting_is_a_leaf():
+    # a fresh interpreter: importing rotorlib.plotting loads no result class, no solver, no matplotlib
+    code = ("import sys, rotorlib.plotting; print(' '.join(sorted(m for m in sys.modules "
+            "if m.startswith(('rotorlib', 'matplotlib', 'cycler')))))")
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                            env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}).stdout.split()
+    allowed = {"rotorlib", "rotorlib._validation", "rotorlib._quadrature", "rotorlib.exceptions"}
+    foreign = [m for m in loaded if m not in allowed and not m.startswith("rotorlib.plotting")]
+    assert foreign == [], f"importing rotorlib.plotting loads {foreign}"
+    assert "rotorlib.plotting.vibration" in loaded
+
+
+def test_records_are_duck_typed_and_refused_by_the_missing_field():
+    fig = Figure()
+    modes = rl.fem.RotatingBeam.uniform(n_elements=4).modes(speed=2.0, n_modes=2, points=5)
+    stand_in = types.SimpleNamespace(**{k: getattr(modes, k) for k in ("x", "shapes", "frequencies", "speed",
+                                                                       "per_rev")})
+    ax = rl.plotting.beam_mode_shapes(stand_in, ax=fig.add_subplot())   # any record with the fields
+    assert np.array_equal(ax.get_lines()[0].get_ydata(), modes.shapes[:, 0])
+    del stand_in.per_rev
+    with pytest.raises(TypeError, match=r"modes must be a BeamModes \(from RotatingBeam.modes\), got .*"
+                                        r"no attribute 'per_rev'"):
+        rl.plotting.beam_mode_shapes(stand_in, ax=fig.add_subplot())
+    with pytest.raises(TypeError, match=r"result must be a FrequencyResponse .*no attribute 'frequency_ratio'"):
+        rl.plotting.frequency_response(modes, ax=fig.subplots(2, 1))
+
+
+def test_beam_modes_draw_what_beams_computed():
+    modes = rl.beams.uniform_modes("clamped-free", 3, length=2.0, points=11)
+    ax = modes.plot(ax=Figure().add_subplot())
+    x = np.linspace(0.0, 2.0, 11)
+    for r, line in enumerate(ax.get_lines()[:3], start=1):
+        assert np.array_equal(line.get_ydata(), rl.beams.mode_shape("clamped-free", r, x, length=2.0))
+        assert np.allclose(line.get_xdata(), x / 2.0, rtol=0, atol=1e-15)
+
+
+def test_legends_sit_outside_the_data():
+    t = np.linspace(0.0, 1.0, 5)
+    fig = Figure()
+    ax = rl.plotting.time_response(t, {"a": t, "b": -t}, ax=fig.add_subplot())
+    fig.canvas.draw()
+    legend_box = ax.get_legend().get_window_extent()
+    assert legend_box.x0 >= ax.get_window_extent().x1   # beside the Axes, not over the curves
 
 
 def _frame_entries():

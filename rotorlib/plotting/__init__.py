@@ -3,11 +3,14 @@
 Functions take ``ax=None`` (one Axes, or a pair where a plot has two panels)
 and return what they drew on, so notebook cells stay one line and figures can
 be composed. The ``*_frame(fig, ...)`` functions draw one whole frame of a
-notebook explorer from numbers computed by :mod:`rotorlib.widgets`.
-matplotlib is imported only when a plot is asked for.
+notebook explorer from numbers computed by :mod:`rotorlib.widgets`; each
+chapter's frames live in that chapter's module. Legends go beside the data
+(:func:`legend`). A leaf: arrays and duck-typed records in (anything with the
+fields a plot reads), Axes out; it imports no result class and no solver, and
+matplotlib only when a plot is asked for.
 """
 
-from ._base import PALETTE, STYLE, style
+from ._base import PALETTE, STYLE, legend, style
 from .aero import disk_map
 from .fem import beam_mode_shapes, campbell_diagram
 from .frames import (
@@ -50,6 +53,7 @@ __all__ = [
     "frequency_response",
     "hover_stability_frame",
     "inflow_frame",
+    "legend",
     "mode_components",
     "root_locus_plot",
     "rotating_beam_frame",

@@ -141,19 +141,19 @@ def _finish_shapes(ax, *, ylabel, title):
     ax.set_xlabel("x / L")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
-    legend(ax)
+    legend(ax=ax)
     return ax
 
 
-def legend(ax, *, where="right", **options):
+def legend(*, ax=None, where="right", **options):
     """Draw the legend of ``ax`` where rotorlib's plots put theirs: outside the data, beside the Axes.
 
     Use it after adding curves to an Axes a rotorlib plot returned, so the page needs no placement of its own.
 
     Parameters
     ----------
-    ax : matplotlib Axes
-        The Axes whose labelled artists the legend lists.
+    ax : matplotlib Axes, optional
+        The Axes whose labelled artists the legend lists (default: pyplot's current Axes).
     where : {"right", "below", "inside"}, optional
         Beside the Axes (top-aligned, the default), centred under it, or inside it (``loc`` from
         ``options``, matplotlib's "best" by default).
@@ -166,8 +166,12 @@ def legend(ax, *, where="right", **options):
     """
     from matplotlib.axes import Axes
 
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        ax = plt.gca()
     if not isinstance(ax, Axes):
-        raise TypeError(f"ax must be a matplotlib Axes, got {describe(ax)}")
+        raise TypeError(f"ax must be a matplotlib Axes (or None for the current one), got {describe(ax)}")
     options.setdefault("fontsize", "small")
     if where == "right":
         options.setdefault("loc", "upper left")

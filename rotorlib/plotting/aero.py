@@ -1,12 +1,15 @@
-"""Plots for rotor aerodynamics and the flapping blade (book Sections 1.10-1.15)."""
+"""Plots and explorer frames for rotor aerodynamics and the flapping blade (book Sections 1.10-1.15)."""
 
 import numpy as np
 
 from .. import _validation as _v
 from .._validation import describe
-from ._base import _axes, _text
+from ._base import _axes, _data, _figure, _record, _text
 
-__all__ = ["disk_map"]
+__all__ = ["disk_map", "flap_frame", "inflow_frame"]
+
+#: What :func:`inflow_frame` needs of its record (callable as λ(r, ψ)), and what to pass.
+LINEAR_INFLOW = (("induced", "kx", "ky", "__call__"), "a LinearInflow (from rotorlib.aero.linear_inflow)")
 
 #: Largest grid of :func:`disk_map` in each direction (a finer one shows nothing more and costs memory).
 MAX_GRID = 2000
@@ -81,7 +84,7 @@ def inflow_frame(fig, inflow, *, title=None):
     ----------
     fig : matplotlib Figure
         Drawn into (one polar Axes is added).
-    inflow : rotorlib.results.LinearInflow
+    inflow : LinearInflow (or a record with its fields)
         What to draw.
     title : str, optional
         Axes title.
@@ -90,10 +93,8 @@ def inflow_frame(fig, inflow, *, title=None):
     -------
     matplotlib Axes (polar)
     """
-    from ..results import LinearInflow
-
     fig = _figure(fig)
-    _instance(inflow, LinearInflow, "inflow")
+    _record(inflow, "inflow", *LINEAR_INFLOW)
     _text(title, "title")
     ax = fig.add_subplot(projection="polar")
     return disk_map(inflow, ax=ax, label="λ", levels=np.linspace(-0.02, 0.12, 29), title=title)

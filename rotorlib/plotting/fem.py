@@ -1,11 +1,16 @@
-"""Plots for the finite elements in space (book Chapter 2 and Section 5.2)."""
+"""Plots and the explorer frame for the finite elements in space (book Chapter 2 and Section 5.2)."""
 
 import numpy as np
 
 from .. import _validation as _v
-from ._base import _axes, _finish_shapes, _instance
+from ._base import _axes, _data, _figure, _finish_shapes, _record, _text, legend
 
-__all__ = ["beam_mode_shapes", "campbell_diagram"]
+__all__ = ["beam_mode_shapes", "campbell_diagram", "rotating_beam_frame"]
+
+#: What :func:`beam_mode_shapes` and :func:`rotating_beam_frame` need of their record, and what to pass.
+BEAM_MODES = (("x", "shapes", "frequencies", "speed", "per_rev"), "a BeamModes (from RotatingBeam.modes)")
+#: What :func:`campbell_diagram` needs of its record.
+CAMPBELL_DIAGRAM = (("speeds", "frequencies", "crossings"), "a CampbellDiagram (from rotorlib.fem.campbell)")
 
 
 def beam_mode_shapes(modes, *, ax=None):
@@ -22,9 +27,7 @@ def beam_mode_shapes(modes, *, ax=None):
     -------
     matplotlib Axes
     """
-    from ..results import BeamModes
-
-    _instance(modes, BeamModes, "modes")
+    _record(modes, "modes", *BEAM_MODES)
     ax = _axes(ax)
     for j in range(modes.shapes.shape[1]):
         label = f"mode {j + 1}: ω̄ = {modes.frequencies[j]:.4f}"
@@ -45,10 +48,12 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
         The Axes to draw on; a new figure's Axes when None.
     harmonics : int or iterable of int, optional
         The n of the nP lines drawn, each from 1 to 1000.
-    """
-    from ..results import CampbellDiagram
 
-    _instance(diagram, CampbellDiagram, "diagram")
+    Returns
+    -------
+    matplotlib Axes
+    """
+    _record(diagram, "diagram", *CAMPBELL_DIAGRAM)
     harmonics = _v.harmonics(harmonics)
     ax = _axes(ax)
     s = diagram.speeds
@@ -69,7 +74,7 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     ax.set_xlabel("rotor speed λ = Ω√(mL⁴/EI)")
     ax.set_ylabel("frequency ω̄ = ω√(mL⁴/EI)")
     # beside the axes, past the nP labels at the right edge: inside, the top mode would run through it
-    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.08, 1.0))
+    legend(ax=ax, bbox_to_anchor=(1.08, 1.0))
     return ax
 
 
@@ -80,7 +85,7 @@ def rotating_beam_frame(fig, modes, *, errors=None, title=None):
     ----------
     fig : matplotlib Figure
         Drawn into (one Axes is added).
-    modes : rotorlib.results.BeamModes
+    modes : BeamModes (or a record with its fields)
         What to draw.
     errors : array_like, shape (n_modes,), optional
         A relative frequency error per mode, added to the legend.
@@ -91,10 +96,8 @@ def rotating_beam_frame(fig, modes, *, errors=None, title=None):
     -------
     matplotlib Axes
     """
-    from ..results import BeamModes
-
     fig = _figure(fig)
-    _instance(modes, BeamModes, "modes")
+    _record(modes, "modes", *BEAM_MODES)
     n_modes = modes.shapes.shape[1]
     errors = None if errors is None else _data(errors, "errors")
     if errors is not None and errors.shape != (n_modes,):
@@ -108,6 +111,6 @@ def rotating_beam_frame(fig, modes, *, errors=None, title=None):
     ax.set_ylim(-1.1, 1.1)
     if title:
         ax.set_title(title, fontsize="medium")
-    ax.legend(fontsize="small", loc="lower left")
+    legend(ax=ax, where="inside", loc="lower left")
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.9)
     return ax

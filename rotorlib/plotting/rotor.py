@@ -1,10 +1,19 @@
-"""Plots for the elastic rotor (book Chapter 5 and beyond): the blade's response in forward flight, its loads."""
+"""Plots and explorer frames for the elastic rotor (book Chapter 5 and beyond): hover roots, the blade's response
+in forward flight, its loads."""
 
 import numpy as np
 
-from ._base import _axes, _instance, _signed
+from .. import _validation as _v
+from ._base import _axes, _data, _figure, _limits, _pair, _record, _signed, _text, legend
+from ._multipliers import _complex_data
 
-__all__ = ["rotor_loads", "tip_response"]
+__all__ = ["forward_flight_frame", "hover_stability_frame", "rotor_loads", "tip_response"]
+
+#: What each plot needs of its record, and what to pass.
+FORWARD_FLIGHT_RESPONSE = (("case", "inflow_model", "evaluate", "psi", "tip_deflection"),
+                           "a ForwardFlightResponse (from rotorlib.rotor.forward_flight_response)")
+ROTOR_LOADS = (("names", "values", "psi", "harmonics", "n_blades"),
+               "a RotorLoads (from rotorlib.rotor.root_loads or hub_loads)")
 
 
 def tip_response(result, *, ax=None, label=None):
@@ -25,10 +34,7 @@ def tip_response(result, *, ax=None, label=None):
     -------
     matplotlib Axes
     """
-    from ..rotor import ForwardFlightResponse
-    from ._base import _text
-
-    _instance(result, ForwardFlightResponse, "result")
+    _record(result, "result", *FORWARD_FLIGHT_RESPONSE)
     label = (f"μ = {result.case.advance_ratio:g}, {result.inflow_model} inflow" if label is None
              else _text(label, "label"))
     ax = _axes(ax)
@@ -40,7 +46,7 @@ def tip_response(result, *, ax=None, label=None):
     ax.set_xlabel("azimuth ψ (deg)")
     ax.set_ylabel("tip deflection w(R)/R")
     ax.set_title("tip response over one revolution")
-    ax.legend(fontsize="small")
+    legend(ax=ax)
     return ax
 
 
@@ -66,11 +72,7 @@ def rotor_loads(loads, *, ax=None, n_harmonics=12):
     -------
     (Axes, Axes)
     """
-    from .. import _validation as _v
-    from ..rotor import RotorLoads
-    from ._base import _pair
-
-    _instance(loads, RotorLoads, "loads")
+    _record(loads, "loads", *ROTOR_LOADS)
     n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, min(64, loads.harmonics.shape[0] - 1))
     left, right = _pair(ax)
     k = np.arange(n_h + 1)
@@ -90,7 +92,7 @@ def rotor_loads(loads, *, ax=None, n_harmonics=12):
     left.set_xlabel("azimuth ψ (deg)")
     left.set_ylabel("variation about the mean")
     left.set_title("one blade's root loads" if loads.n_blades == 1 else f"hub loads, {loads.n_blades} blades")
-    left.legend(fontsize="small")
+    legend(ax=left, where="below")
     right.set_yscale("log")
     right.set_ylim(1e-12, None)
     right.set_xticks(k)
@@ -98,8 +100,7 @@ def rotor_loads(loads, *, ax=None, n_harmonics=12):
     right.set_ylabel("amplitude")
     right.set_title("harmonic content" + (f" (grey: multiples of {loads.n_blades}/rev)"
                                           if loads.n_blades > 1 else ""))
-    # an opaque box: the grey lines at multiples of the blade number must not run through the text
-    right.legend(fontsize="small", frameon=True, facecolor="white", edgecolor="none", framealpha=1.0)
+    legend(ax=right)
     return left, right
 
 
@@ -186,7 +187,7 @@ def hover_stability_frame(fig, lock_numbers, loci, damping_ratios, roots, *, loc
     ax_s.set_ylim(*ylim)
     ax_s.set_xlabel("Re s [per rev]")
     ax_s.set_ylabel("Im s [per rev]")
-    ax_s.legend(fontsize="small", loc="upper left")
+    legend(ax=ax_s, where="inside", loc="upper left")
     if zoom is not None:      # below the legend, left of the higher modes' loci (Re s > -1.1 in the default view)
         ax_in = ax_s.inset_axes([0.04, 0.13, 0.42, 0.5])
         plane(ax_in, False)
@@ -203,7 +204,7 @@ def hover_stability_frame(fig, lock_numbers, loci, damping_ratios, roots, *, loc
     ax_z.set_ylim(min(0.0, float(np.min(zeta))), top)
     ax_z.set_xlabel("Lock number γ")
     ax_z.set_ylabel("damping ratio ζ")
-    ax_z.legend(fontsize="small", loc="upper left")
+    legend(ax=ax_z, where="inside", loc="upper left")
     if title:
         fig.suptitle(title, fontsize="medium")
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.88, wspace=0.25)

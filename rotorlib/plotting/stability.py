@@ -1,10 +1,28 @@
-"""Plots for stability (book Chapter 4): eigenvalues, root loci, Floquet multipliers."""
+"""Plots and explorer frames for stability (book Chapter 4): eigenvalues, root loci, Floquet multipliers."""
 
 import numpy as np
 
-from ._base import _axes, _instance, _signed
+from .. import _validation as _v
+from .._validation import describe
+from ._base import _axes, _data, _figure, _limits, _pair, _record, _signed, _text, legend
+from ._multipliers import _draw_multipliers, _label_pinned, _multipliers, _unit_circle
 
-__all__ = ["eigenvalue_plane", "floquet_multipliers", "floquet_sweep", "root_locus_plot"]
+__all__ = [
+    "eigenvalue_plane",
+    "floquet_exponent_frame",
+    "floquet_multipliers",
+    "floquet_response_frame",
+    "floquet_sweep",
+    "root_locus_plot",
+    "transition_matrix_frame",
+]
+
+#: What each plot needs of its record, and what to pass.
+EIGEN_STABILITY = (("eigenvalues", "is_stable"), "an EigenStability (from rotorlib.stability.eigen_stability)")
+ROOT_LOCUS = (("parameter_values", "eigenvalues"), "a RootLocus (from rotorlib.stability.root_locus)")
+FLOQUET_RESULT = (("multipliers", "is_stable", "method"), "a FloquetResult (from rotorlib.stability.floquet)")
+FORWARD_FLIGHT_STABILITY = (("advance_ratios", "exponents", "onset_advance_ratio", "n_modes"),
+                            "a ForwardFlightStability (from rotorlib.rotor.forward_flight_stability)")
 
 #: Parameter values written along each branch of a root locus.
 LABELS_PER_BRANCH = 3
@@ -33,9 +51,7 @@ def eigenvalue_plane(result, *, ax=None):
     -------
     matplotlib Axes
     """
-    from ..results import EigenStability
-
-    _instance(result, EigenStability, "result")
+    _record(result, "result", *EIGEN_STABILITY)
     ax = _axes(ax)
     lam = result.eigenvalues
     ax.plot(lam.real, lam.imag, "x", ms=8, mew=2, color="C3" if not result.is_stable else "C0")
@@ -56,9 +72,7 @@ def root_locus_plot(result, *, ax=None):
     -------
     matplotlib Axes
     """
-    from ..results import RootLocus
-
-    _instance(result, RootLocus, "result")
+    _record(result, "result", *ROOT_LOCUS)
     ax = _axes(ax)
     p, lam = result.parameter_values, result.eigenvalues
     marks = np.unique(np.linspace(0, p.size - 1, LABELS_PER_BRANCH).round().astype(int))
@@ -89,11 +103,7 @@ def floquet_multipliers(result, *, ax=None):
     -------
     matplotlib Axes
     """
-    from ..results import FloquetResult
-
-    _instance(result, FloquetResult, "result")
-    from .frames import _draw_multipliers, _unit_circle
-
+    _record(result, "result", *FLOQUET_RESULT)
     ax = _axes(ax)
     reach = _unit_circle(ax, result.multipliers)
     _draw_multipliers(ax, result.multipliers, reach, "x", ms=8, mew=2, color="C0" if result.is_stable else "C3")
@@ -115,10 +125,7 @@ def floquet_sweep(result, *, ax=None):
     -------
     (Axes, Axes)
     """
-    from ..rotor import ForwardFlightStability
-    from ._base import _pair
-
-    _instance(result, ForwardFlightStability, "result")
+    _record(result, "result", *FORWARD_FLIGHT_STABILITY)
     left, right = _pair(ax)
     mu, s = result.advance_ratios, result.exponents
     taken = set()
@@ -193,13 +200,13 @@ def transition_matrix_frame(fig, t, entry, edges, averages, multipliers, referen
     ax_a.stairs(averages, edges, color="C0", lw=1.4, baseline=None, label="constant on each piece")
     ax_a.set_xlabel("t")
     ax_a.set_ylabel("entry of A")
-    ax_a.legend(fontsize="small", loc="upper right")
+    legend(ax=ax_a, where="inside", loc="upper right")
     reach = _unit_circle(ax_m, multipliers, reference)
     _draw_multipliers(ax_m, reference, reach, "o", labels=False, mfc="none", ms=10, mew=1.5, color="0.3",
                       label="accurate")
     _draw_multipliers(ax_m, multipliers, reach, "x", labels=False, ms=8, mew=2, color="C3", label="pieces")
     _label_pinned(ax_m, reach, [("pieces", multipliers), ("accurate", reference)])
-    ax_m.legend(fontsize="small", loc="upper right")
+    legend(ax=ax_m, where="inside", loc="upper right")
     if title:
         fig.suptitle(title, fontsize="medium")
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.88, wspace=0.3)
@@ -341,7 +348,7 @@ def floquet_exponent_frame(fig, exponents, t, response, *, period, marks=None, b
     ax_s.set_ylim(*ylim)
     ax_s.set_xlabel("Re s")
     ax_s.set_ylabel("Im s")
-    ax_s.legend(fontsize="small", loc="lower left")
+    legend(ax=ax_s, where="inside", loc="lower left")
     span = t[-1] - t[0]
     if span > 0 and span / period <= 100:
         for k in np.arange(np.ceil(t[0] / period), np.floor(t[-1] / period) + 1):

@@ -1,11 +1,16 @@
-"""Plots for the finite elements in time (book Chapter 3)."""
+"""Plots and the explorer frame for the finite elements in time (book Chapter 3)."""
 
 import numpy as np
 
 from .. import _validation as _v
-from ._base import _axes, _instance
+from ._base import _axes, _data, _figure, _record, _text, legend
 
-__all__ = ["time_fe_response"]
+__all__ = ["time_element_frame", "time_fe_response"]
+
+#: What :func:`time_fe_response` needs of its record, and what to pass.
+TIME_RESPONSE = (("edges", "psi", "displacement", "velocity", "evaluate", "velocity_at", "n_elements", "n_nodes",
+                  "n_dof", "nodes", "periodic"),
+                 "a TimeResponse (from rotorlib.timefe.periodic_response or initial_value_response)")
 
 #: Points drawn per element (the element polynomials between the nodes), and at most this many in all.
 POINTS_PER_ELEMENT = 40
@@ -28,9 +33,7 @@ def time_fe_response(response, *, ax=None, velocity=False):
     -------
     matplotlib Axes
     """
-    from ..results import TimeResponse
-
-    _instance(response, TimeResponse, "response")
+    _record(response, "response", *TIME_RESPONSE)
     velocity = _v.boolean(velocity, "velocity")
     ax = _axes(ax)
     count = min(MAX_POINTS, POINTS_PER_ELEMENT * response.n_elements + 1)
@@ -48,7 +51,7 @@ def time_fe_response(response, *, ax=None, velocity=False):
     ax.set_ylabel("velocity dq/dψ" if velocity else "displacement q")
     kind = "periodic" if response.periodic else "initial-value"
     ax.set_title(f"{kind}: {response.n_elements} element(s) × {response.n_nodes} {response.nodes} nodes")
-    ax.legend(fontsize="small")
+    legend(ax=ax)
     return ax
 
 
@@ -89,7 +92,7 @@ def time_element_frame(fig, psi, exact, approximate, node_times, node_values, *,
     ax_u.set_ylim(-1.2, 1.2)
     ax_u.set_xlabel("ψ [rad]")
     ax_u.set_ylabel("u")
-    ax_u.legend(fontsize="small", loc="upper right")
+    legend(ax=ax_u, where="inside", loc="upper right")
     if title:
         ax_u.set_title(title, fontsize="medium")
     if approximate is not None:

@@ -1,19 +1,34 @@
-"""Plots for the vibration chapters (book Sections 1.1-1.9)."""
+"""Plots and explorer frames for the vibration chapters (book Sections 1.1-1.9)."""
 
 import numpy as np
 
 from .. import _validation as _v
 from .._validation import describe
-from ._base import PALETTE, _axes, _data, _finish_shapes, _instance, _text
+from ._base import PALETTE, _axes, _axes_pair, _data, _figure, _finish_shapes, _limits, _record, _text, legend
 
-__all__ = ["beam_modes", "frequency_response", "mode_components", "time_response"]
+__all__ = [
+    "beam_mode_frame",
+    "beam_modes",
+    "forced_vibration_frame",
+    "free_vibration_frame",
+    "frequency_response",
+    "mode_components",
+    "time_response",
+    "two_dof_frame",
+]
+
+#: What :func:`frequency_response` needs of its record, and what to pass.
+FREQUENCY_RESPONSE = (("frequency_ratio", "damping_ratio", "amplification", "phase"),
+                      "a FrequencyResponse (from rotorlib.vibration.frequency_response)")
+#: What :func:`mode_components` and :func:`two_dof_frame` need of their record.
+MODAL_ANALYSIS = (("modes", "frequencies"), "a ModalAnalysis (from rotorlib.vibration.modal_analysis)")
+#: What :func:`beam_modes` needs of its record.
+UNIFORM_BEAM_MODES = (("boundary", "x", "shapes", "roots"), "a UniformBeamModes (from rotorlib.beams.uniform_modes)")
 
 LINE_STYLES = ("-", "--", ":", "-.")  # one per round of the palette's colours
 
 #: More curves than this in one mode-shape plot cannot be told apart.
 MAX_CURVES = 50
-#: Points along a beam in :func:`beam_modes` (a smooth curve needs a few hundred).
-MAX_POINTS = 100_000
 
 
 def time_response(t, responses, *, ax=None, xlabel="time t [s]", ylabel="displacement x", title=None):
@@ -59,22 +74,8 @@ def time_response(t, responses, *, ax=None, xlabel="time t [s]", ylabel="displac
     if title:
         ax.set_title(title)
     if any(label is not None for label in curves):
-        ax.legend()
+        legend(ax=ax)
     return ax
-
-
-def _pair_of_axes(ax):
-    from matplotlib.axes import Axes
-
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots(2, 1, sharex=True, figsize=(7.0, 6.0))
-    if isinstance(ax, Axes) or len(np.shape(ax)) != 1 or np.size(ax) != 2 or not all(
-            isinstance(a, Axes) for a in ax):
-        raise TypeError(f"ax must be a pair of matplotlib Axes (amplification, phase) when phase is true, "
-                        f"got {describe(ax)}")
-    return ax[0], ax[1]
 
 
 def frequency_response(result, *, ax=None, phase=True):
@@ -82,7 +83,7 @@ def frequency_response(result, *, ax=None, phase=True):
 
     Parameters
     ----------
-    result : rotorlib.results.FrequencyResponse
+    result : FrequencyResponse (or a record with its fields)
         What to draw.
     ax : Axes or pair of Axes, optional
         One Axes, or (amplification, phase) Axes when ``phase`` is true (default: a new figure).
@@ -93,11 +94,10 @@ def frequency_response(result, *, ax=None, phase=True):
     -------
     Axes, or (Axes, Axes) when ``phase`` is true
     """
-    from ..results import FrequencyResponse
-
-    _instance(result, FrequencyResponse, "result")
+    _record(result, "result", *FREQUENCY_RESPONSE)
     phase = _v.boolean(phase, "phase")
-    ax_d, ax_p = _pair_of_axes(ax) if phase else (_axes(ax), None)
+    ax_d, ax_p = (_axes_pair(ax, rows=2, figsize=(7.0, 6.0), sharex=True,
+                          what="(amplification, phase) when phase is true") if phase else (_axes(ax), None))
     beta = result.frequency_ratio
     for k, (zeta, d, phi) in enumerate(zip(result.damping_ratio, result.amplification, result.phase, strict=False)):
         # past the palette's colours the cycle starts again, so the line style tells the curves apart
@@ -108,7 +108,7 @@ def frequency_response(result, *, ax=None, phase=True):
     finite = result.amplification[np.isfinite(result.amplification)]
     ax_d.set_ylim(0.0, min(float(finite.max()) * 1.05, 6.0) if finite.size else 6.0)
     ax_d.set_ylabel("amplification factor D")
-    ax_d.legend(ncol=2, fontsize="small")
+    legend(ax=ax_d)
     if ax_p is None:
         ax_d.set_xlabel("frequency ratio β = ω/ω$_n$")
         return ax_d
@@ -123,7 +123,7 @@ def mode_components(result, *, ax=None, labels=None):
 
     Parameters
     ----------
-    result : rotorlib.results.ModalAnalysis
+    result : ModalAnalysis (or a record with its fields)
         The modes to draw.
     ax : matplotlib Axes, optional
         Where to draw (default: a new figure).
@@ -134,9 +134,7 @@ def mode_components(result, *, ax=None, labels=None):
     -------
     matplotlib Axes
     """
-    from ..results import ModalAnalysis
-
-    _instance(result, ModalAnalysis, "result")
+    _record(result, "result", *MODAL_ANALYSIS)
     modes = result.modes
     n_dof, n_modes = modes.shape
     if labels is not None and (isinstance(labels, str) or not all(isinstance(s, str) for s in np.ravel(labels))
@@ -152,44 +150,41 @@ def mode_components(result, *, ax=None, labels=None):
     ax.axhline(0.0, color="0.3", lw=0.8)
     ax.set_xticks(pos, list(labels) if labels is not None else [f"x{i + 1}" for i in range(n_dof)])
     ax.set_ylabel("mass-normalized amplitude")
-    ax.legend(fontsize="small")
+    legend(ax=ax)
     return ax
 
 
-def beam_modes(boundary, n_modes=3, *, ax=None, length=1.0, points=401):
-    """The first ``n_modes`` elastic mode shapes of a uniform beam (Figs. 1.10, 1.12, 1.14).
+def beam_modes(modes, *, ax=None):
+    """The elastic mode shapes of a uniform beam against x/L (Figs. 1.10, 1.12, 1.14).
 
-    Shapes are normalized to unit mean square (see :func:`rotorlib.beams.mode_shape`).
+    Draws what :func:`rotorlib.beams.uniform_modes` computed (shapes of unit mean square); nothing is solved here.
 
     Parameters
     ----------
-    boundary : str
-        One of :data:`rotorlib.beams.BOUNDARIES`.
-    n_modes : int, optional
-        Number of modes drawn, 1 to :data:`MAX_CURVES`.
+    modes : UniformBeamModes (or a record with its fields)
+        ``boundary`` (str), ``x`` (positions, shape (n,)), ``shapes`` (shape (n, k), one column per mode, at
+        most :data:`MAX_CURVES`) and ``roots`` (βL of each mode, shape (k,)); ``x`` is divided by its last value.
     ax : matplotlib Axes, optional
         Where to draw (default: a new figure).
-    length : float, optional
-        L, positive.
-    points : int, optional
-        Points along the beam, 2 to :data:`MAX_POINTS`.
 
     Returns
     -------
     matplotlib Axes
     """
-    from ..beams import characteristic_roots, mode_shape
-
-    n_modes = _v.bounded_int(n_modes, "n_modes", 1, MAX_CURVES, why="more curves cannot be told apart")
-    points = _v.bounded_int(points, "points", 2, MAX_POINTS)
-    length = _v.positive(_v.finite_scalar(length, "length"), "length")
-    roots = characteristic_roots(boundary, n_modes)
-    x = np.linspace(0.0, length, points)
-    shapes = [mode_shape(boundary, r, x, length=length) for r in range(1, n_modes + 1)]
+    _record(modes, "modes", *UNIFORM_BEAM_MODES)
+    x = _data(modes.x, "modes.x")
+    shapes = _data(modes.shapes, "modes.shapes", ndim=2, like=("modes.x", x))
+    roots = _data(modes.roots, "modes.roots")
+    if roots.size != shapes.shape[1] or shapes.shape[1] > MAX_CURVES:
+        raise ValueError(f"modes.roots must have one entry per column of modes.shapes, at most {MAX_CURVES} "
+                         f"(more curves cannot be told apart), got {roots.size} roots and {shapes.shape[1]} shapes")
+    if not x[-1] > 0:
+        raise ValueError(f"modes.x must end at the beam's length, a positive number, got {x[-1]!r}")
+    _text(modes.boundary, "modes.boundary")
     ax = _axes(ax)
-    for r, phi in enumerate(shapes, start=1):
-        ax.plot(x / length, phi, label=f"mode {r}, βL = {roots[r - 1]:.4f}")
-    return _finish_shapes(ax, ylabel="φ(x)", title=f"{boundary} beam")
+    for r in range(shapes.shape[1]):
+        ax.plot(x / x[-1], shapes[:, r], label=f"mode {r + 1}, βL = {roots[r]:.4f}")
+    return _finish_shapes(ax, ylabel="φ(x)", title=f"{modes.boundary} beam")
 
 
 def free_vibration_frame(fig, t, x, *, envelope=None, ylim=None, title=None):
@@ -232,7 +227,7 @@ def free_vibration_frame(fig, t, x, *, envelope=None, ylim=None, title=None):
     ax.set_ylabel("x")
     if title:
         ax.set_title(title)
-    ax.legend(loc="upper right", fontsize="small")
+    legend(ax=ax, where="inside", loc="upper right")
     fig.subplots_adjust(left=0.1, right=0.97, bottom=0.16, top=0.9)
     return ax
 
@@ -295,7 +290,7 @@ def forced_vibration_frame(fig, beta, amplification, t, x, *, frequency_ratio, d
     ax_t.set_xlabel("time t [periods of ω$_n$]")
     ax_t.set_ylabel("x / x$_s$")
     ax_t.set_title(f"ζ = {z_here:.2f}, β = {b_here:.2f}", fontsize="medium")
-    ax_t.legend(loc="upper left", ncol=2, fontsize="small")
+    legend(ax=ax_t, where="inside", loc="upper left", ncol=2)
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.22)  # cheaper than tight_layout
     return ax_d, ax_t
 
@@ -307,7 +302,7 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     ----------
     fig : matplotlib Figure
         Drawn into (two Axes are added).
-    modal : rotorlib.results.ModalAnalysis
+    modal : ModalAnalysis (or a record with its fields)
         The two modes; their natural frequencies are marked on the right.
     frequencies : array_like, shape (n,)
         Forcing frequencies.
@@ -322,10 +317,8 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     -------
     (Axes, Axes)
     """
-    from ..results import ModalAnalysis
-
     fig = _figure(fig)
-    _instance(modal, ModalAnalysis, "modal")
+    _record(modal, "modal", *MODAL_ANALYSIS)
     w = _data(frequencies, "frequencies")
     amp = _data(amplitudes, "amplitudes", ndim=2, like=("frequencies", w))
     if amp.shape[1] != 2:
@@ -334,7 +327,7 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     _text(title, "title")
     ax_m, ax_f = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 2]})
     mode_components(modal, ax=ax_m, labels=["m1", "m2"])
-    ax_m.legend(fontsize="small")
+    legend(ax=ax_m, where="inside")
     ax_f.semilogy(w, amp[:, 0], label="|X1|, mass 1 (forced)")
     ax_f.semilogy(w, amp[:, 1], label="|X2|, mass 2")
     for wn in modal.frequencies:
@@ -346,7 +339,7 @@ def two_dof_frame(fig, modal, frequencies, amplitudes, *, anti_resonance=None, t
     ax_f.set_ylabel("amplitude / (P1/k1)")
     if title:
         ax_f.set_title(title, fontsize="medium")
-    ax_f.legend(loc="upper right", fontsize="small")
+    legend(ax=ax_f, where="inside", loc="upper right")
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9, wspace=0.25)
     return ax_m, ax_f
 
@@ -390,6 +383,6 @@ def beam_mode_frame(fig, x, shape, curvature, *, nodes=(), title=None):
     ax.set_xlabel("x / L")
     if title:
         ax.set_title(title, fontsize="medium")
-    ax.legend(loc="upper left", ncol=3, fontsize="small")
+    legend(ax=ax, where="inside", loc="upper left", ncol=3)
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.15, top=0.9)
     return ax

@@ -3,7 +3,7 @@
 import numpy as np
 from matplotlib.figure import Figure
 
-from rotorlib import plotting, results
+from rotorlib import beams, plotting, results
 from rotorlib import vibration as vib
 from rotorlib.aero import linear_inflow
 from rotorlib.fem import RotatingBeam
@@ -51,8 +51,8 @@ ENTRIES = [
     _entry(plotting.frequency_response, dict(result=vib.frequency_response(_T, damping_ratio=[0.1, 0.2]), ax=_PAIR,
                                              phase=True)),
     _entry(plotting.mode_components, dict(result=_MODAL, ax=_AX, labels=["a", "b"])),
-    _entry(plotting.beam_modes, dict(boundary="clamped-free", n_modes=2, ax=_AX, length=2.0, points=9),
-           counts=("n_modes", "points")),
+    _entry(plotting.beam_modes, dict(modes=beams.uniform_modes("clamped-free", 2, length=2.0, points=9), ax=_AX)),
+    _entry(plotting.legend, dict(ax=_AX, where="below")),
     _entry(plotting.beam_mode_shapes, dict(modes=_BEAM_MODES, ax=_AX)),
     _entry(plotting.campbell_diagram, dict(diagram=_CAMPBELL, ax=_AX, harmonics=[1, 2])),
     _entry(plotting.disk_map, dict(func=lambda r, psi: r * np.cos(psi), ax=_POLAR, title="t", label="λ", levels=5,
