@@ -98,7 +98,7 @@ def test_named_refusals():
         rl.plotting.disk_map(lambda r, psi: r, ax=fig.add_subplot())
     with pytest.raises(ValueError, match=r"n_modes must be an integer in \[1, 50\]"):
         rl.beams.uniform_modes("clamped-free", 10**6)
-    with pytest.raises(ValueError, match="where must be 'right', 'below' or 'inside'"):
+    with pytest.raises(ValueError, match="where must be 'auto', 'right', 'below' or 'inside'"):
         rl.plotting.legend(ax=fig.add_subplot(), where="top")
 
 
@@ -145,6 +145,11 @@ def test_legends_sit_outside_the_data():
     fig.canvas.draw()
     legend_box = ax.get_legend().get_window_extent()
     assert legend_box.x0 >= ax.get_window_extent().x1   # beside the Axes, not over the curves
+    fig = Figure()
+    left, _ = fig.subplots(1, 2)
+    rl.plotting.time_response(t, {"a": t}, ax=left)   # a panel sharing its row: the legend goes below it
+    fig.canvas.draw()
+    assert left.get_legend().get_window_extent().y1 <= left.xaxis.get_tightbbox().y0
 
 
 def _frame_entries():

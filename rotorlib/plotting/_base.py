@@ -145,18 +145,28 @@ def _finish_shapes(ax, *, ylabel, title):
     return ax
 
 
-def legend(*, ax=None, where="right", **options):
-    """Draw the legend of ``ax`` where rotorlib's plots put theirs: outside the data, beside the Axes.
+def _shares_a_row(ax):
+    """Whether ``ax`` sits in a grid with other columns (then a legend beside it would squeeze its neighbours)."""
+    spec = ax.get_subplotspec() if hasattr(ax, "get_subplotspec") else None
+    return spec is not None and spec.get_gridspec().ncols > 1
 
-    Use it after adding curves to an Axes a rotorlib plot returned, so the page needs no placement of its own.
+
+def legend(*, ax=None, where="auto", **options):
+    """Draw the legend of ``ax`` where rotorlib's plots put theirs: outside the data.
+
+    Every rotorlib plot that labels its curves calls this; use it too after adding curves to an Axes a rotorlib
+    plot returned, so a page needs no legend placement of its own. Room is made by constrained layout (the
+    figures rotorlib creates), ``fig.tight_layout()`` or the notebook's tight bounding box.
 
     Parameters
     ----------
     ax : matplotlib Axes, optional
         The Axes whose labelled artists the legend lists (default: pyplot's current Axes).
-    where : {"right", "below", "inside"}, optional
-        Beside the Axes (top-aligned, the default), centred under it, or inside it (``loc`` from
-        ``options``, matplotlib's "best" by default).
+    where : {"auto", "right", "below", "inside"}, optional
+        "right": beside the Axes, top-aligned; "below": under its x label, centred; "inside": matplotlib's
+        placement (``loc`` from ``options``, "best" by default), for frames whose fixed views keep room for it.
+        "auto" (the default) is "right" for an Axes alone in its row of the figure, "below" for one that
+        shares a row with other panels.
     **options
         Passed to :meth:`matplotlib.axes.Axes.legend` (``ncol``, ``fontsize``, ...); they override the placement.
 
@@ -172,14 +182,23 @@ def legend(*, ax=None, where="right", **options):
         ax = plt.gca()
     if not isinstance(ax, Axes):
         raise TypeError(f"ax must be a matplotlib Axes (or None for the current one), got {describe(ax)}")
+    if where not in ("auto", "right", "below", "inside"):
+        raise ValueError(f"where must be 'auto', 'right', 'below' or 'inside', got {describe(where)}")
+    if where == "auto":
+        where = "below" if _shares_a_row(ax) else "right"
     options.setdefault("fontsize", "small")
     if where == "right":
         options.setdefault("loc", "upper left")
         options.setdefault("bbox_to_anchor", (1.02, 1.0))
         options.setdefault("borderaxespad", 0.0)
     elif where == "below":
+        import matplotlib as mpl
+        from matplotlib.transforms import offset_copy
+
+        # below the tick labels and the x label, whatever the Axes' height: an offset in points, not in Axes units
+        drop = 3.0 * mpl.rcParams["font.size"] + 6.0
         options.setdefault("loc", "upper center")
-        options.setdefault("bbox_to_anchor", (0.5, -0.18))
-    elif where != "inside":
-        raise ValueError(f"where must be 'right', 'below' or 'inside', got {describe(where)}")
+        options.setdefault("bbox_to_anchor", (0.5, 0.0))
+        options.setdefault("bbox_transform", offset_copy(ax.transAxes, fig=ax.figure, y=-drop, units="points"))
+        options.setdefault("borderaxespad", 0.0)
     return ax.legend(**options)

@@ -92,7 +92,7 @@ def rotor_loads(loads, *, ax=None, n_harmonics=12):
     left.set_xlabel("azimuth ψ (deg)")
     left.set_ylabel("variation about the mean")
     left.set_title("one blade's root loads" if loads.n_blades == 1 else f"hub loads, {loads.n_blades} blades")
-    legend(ax=left, where="below")
+    legend(ax=left)
     right.set_yscale("log")
     right.set_ylim(1e-12, None)
     right.set_xticks(k)
