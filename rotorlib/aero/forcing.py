@@ -34,7 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validation as _v
-from ..results import LinearInflow, fourier_series
+from ..results import fourier_series
+from .momentum import LinearInflow
 
 __all__ = ["BladeForcing", "SeparableTerm", "blade_forcing"]
 

@@ -18,16 +18,19 @@ Leishman, *Principles of Helicopter Aerodynamics* (2002), Sections 2.4-2.14 and 
 """
 
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
 
 from .. import _validation as _v
-from ..results import InflowSolution, LinearInflow
+from .. import plotting
 
 __all__ = [
     "INFLOW_MODELS",
     "MAX_THRUST_COEFFICIENT",
     "ConvergenceWarning",
+    "InflowSolution",
+    "LinearInflow",
     "climb_inflow",
     "forward_flight_inflow",
     "hover_inflow",
@@ -38,6 +41,111 @@ __all__ = [
 
 class ConvergenceWarning(RuntimeWarning):
     """An iterative solver stopped before reaching its tolerance."""
+
+
+@dataclass(frozen=True, eq=False)
+class InflowSolution:
+    """Uniform inflow ratio from Glauert's momentum equation, with its iteration record.
+
+    Attributes
+    ----------
+    inflow : float
+        λ = (V sin α + v_i)/(ΩR), positive down through the disk.
+    induced : float
+        λ_i = v_i/(ΩR), the induced part, λ - μ tan α.
+    iterations : int
+        Newton steps taken.
+    converged : bool
+        Whether ``|f(λ)|`` fell below the tolerance.
+    residual : float
+        ``|f(λ)|`` at the returned value.
+    history : ndarray, shape (iterations + 1,)
+        ``|f(λ_n)|`` from the starting value on: its quadratic fall is Newton's signature.
+    """
+
+    inflow: float
+    induced: float
+    iterations: int
+    converged: bool
+    residual: float
+    history: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class LinearInflow:
+    r"""Linear inflow :math:`\lambda(r, \psi) = \mu\tan\alpha + \lambda_i(1 + k_x r\cos\psi + k_y r\sin\psi)`.
+
+    The free-stream part :math:`\mu\tan\alpha` is uniform over the disk; only
+    the induced part :math:`\lambda_i` carries the gradients (Johnson 1980,
+    Section 4.1; Leishman 2002, Section 3.5).
+
+    Attributes
+    ----------
+    uniform : float
+        μ tan α, the free-stream part (positive down through a disk tilted forward).
+    induced : float
+        λi, the mean induced inflow (momentum theory).
+    kx, ky : float
+        Longitudinal and lateral gradients of the induced part.
+    model : str
+        Name of the model that gave kx and ky.
+    wake_skew : float
+        Wake skew angle χ = atan(μ/λ) in rad, from the total mean inflow λ.
+    """
+
+    uniform: float
+    induced: float
+    kx: float
+    ky: float
+    model: str
+    wake_skew: float
+
+    @property
+    def mean(self):
+        """float: λ = μ tan α + λi, the disk average of the total inflow (the gradient terms average to zero)."""
+        return self.uniform + self.induced
+
+    @property
+    def gradients(self):
+        """(float, float): λi kx and λi ky, the coefficients of r cos ψ and r sin ψ in λ(r, ψ)."""
+        return self.induced * self.kx, self.induced * self.ky
+
+    def __call__(self, r, psi):
+        """λ at radius ``r`` (over R, in [0, 1]) and azimuth ``psi`` (rad); the two broadcast.
+
+        Parameters
+        ----------
+        r : float or array_like
+            Radial position over R, each in [0, 1].
+        psi : float or array_like
+            Azimuth in rad (ψ = 0 downstream).
+
+        Returns
+        -------
+        float or ndarray
+            λ, with the broadcast shape of ``r`` and ``psi``.
+        """
+        r = _v.unit_interval(r, "r")
+        psi = _v.as_float_array(psi, "psi")
+        _v.broadcast_shape(r=r, psi=psi)
+        gx, gy = self.gradients
+        return self.uniform + self.induced + r * (gx * np.cos(psi) + gy * np.sin(psi))
+
+    def plot(self, ax=None, *, title=None):
+        """The inflow λ(r, ψ) over the rotor disk, seen from above (ψ = 0 downstream, advancing side right).
+
+        Parameters
+        ----------
+        ax : matplotlib Axes (polar), optional
+            Where to draw (default: a new figure).
+        title : str, optional
+            Axes title (default: the model's name).
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        return plotting.disk_map(self, ax=ax, title=self.model if title is None else title, label="inflow λ")
 
 
 #: The largest thrust coefficient accepted: real rotors stay below about 0.02; above 1 nothing is a rotor.

@@ -7,14 +7,82 @@ matched one-to-one by the Hungarian algorithm, not by sorting: curves that
 approach each other keep their identity.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from .. import _validation as _v
-from ..results import CampbellDiagram
+from .. import plotting
 from .beam import MAX_MODES, RotatingBeam
 
-__all__ = ["campbell"]
+__all__ = ["CampbellDiagram", "campbell"]
+
+
+@dataclass(frozen=True, eq=False)
+class CampbellDiagram:
+    r"""Rotating frequencies against rotor speed, one column per tracked mode.
+
+    Attributes
+    ----------
+    speeds : ndarray, shape (n_speeds,)
+        λ.
+    frequencies : ndarray, shape (n_speeds, n_modes)
+        ω̄ of each tracked mode.
+    correlation : ndarray, shape (n_speeds, n_modes)
+        MAC between a mode and its match at the previous speed (1 at the first);
+        values well below 1 flag a step too large to track reliably.
+    """
+
+    speeds: np.ndarray
+    frequencies: np.ndarray
+    correlation: np.ndarray
+
+    @property
+    def per_rev(self):
+        """ndarray: frequencies over speed (ω/Ω); inf at λ = 0."""
+        with np.errstate(divide="ignore"):
+            return self.frequencies / self.speeds[:, None]
+
+    def crossings(self, harmonics=range(1, 11)):
+        """Speeds where a mode crosses an nP line ω̄ = nλ, by linear interpolation between speeds.
+
+        Parameters
+        ----------
+        harmonics : int or iterable of int
+            The n of the nP lines searched, each from 1 to 1000 (default 1..10).
+
+        Returns
+        -------
+        list of (int, int, float, float)
+            ``(mode, n, speed, frequency)`` for each crossing, mode 1-based.
+        """
+        out = []
+        for n in _v.harmonics(harmonics):
+            gap = self.frequencies - n * self.speeds[:, None]
+            for j in range(gap.shape[1]):
+                idx = np.flatnonzero(np.sign(gap[:-1, j]) * np.sign(gap[1:, j]) < 0)
+                for i in idx:
+                    f = gap[i, j] / (gap[i, j] - gap[i + 1, j])
+                    s = self.speeds[i] + f * (self.speeds[i + 1] - self.speeds[i])
+                    out.append((j + 1, n, float(s), float(n * s)))
+        return out
+
+    def plot(self, ax=None, *, harmonics=range(1, 11)):
+        """Campbell diagram with the 1P..nP lines and their crossings marked.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        harmonics : int or iterable of int
+            The n of the nP lines drawn, each from 1 to 1000 (default 1..10).
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        return plotting.campbell_diagram(self, ax=ax, harmonics=_v.harmonics(harmonics))
 
 
 def campbell(beam, *, speeds, n_modes=5):
@@ -66,7 +134,7 @@ def campbell(beam, *, speeds, n_modes=5):
     correlation = np.ones((speeds.size, n_modes))
     previous = None
     for i, speed in enumerate(speeds):
-        modes = beam.modes(float(speed), n_calc, points=2)
+        modes = beam.modes(speed=float(speed), n_modes=n_calc, points=2)
         vecs = modes.vectors
         if previous is None:
             pick = np.arange(n_modes)

@@ -10,9 +10,17 @@
 Everything is importable from ``rotorlib.vibration`` directly.
 """
 
-from .mdof import harmonic_response, modal_analysis, modal_response, two_dof_frequencies, two_dof_matrices
+from .mdof import (
+    ModalAnalysis,
+    harmonic_response,
+    modal_analysis,
+    modal_response,
+    two_dof_frequencies,
+    two_dof_matrices,
+)
 from .pendulum import pendulum_energy, pendulum_period, pendulum_response
 from .sdof import (
+    FrequencyResponse,
     amplification_factor,
     damping_regime,
     forced_response,
@@ -23,6 +31,8 @@ from .sdof import (
 )
 
 __all__ = [
+    "FrequencyResponse",
+    "ModalAnalysis",
     "amplification_factor",
     "damping_regime",
     "forced_response",

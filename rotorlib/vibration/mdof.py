@@ -14,14 +14,23 @@ Ganguli & Panchore (2016), Sections 1.5, 1.8-1.9, Eqs. (1.22)-(1.27), (1.50)-(1.
 Meirovitch, *Fundamentals of Vibrations* (2002), Chapter 7.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.linalg import eigh
 
 from .. import _validation as _v
-from ..results import ModalAnalysis
+from .. import plotting
 from .sdof import forced_response
 
-__all__ = ["harmonic_response", "modal_analysis", "modal_response", "two_dof_frequencies", "two_dof_matrices"]
+__all__ = [
+    "ModalAnalysis",
+    "harmonic_response",
+    "modal_analysis",
+    "modal_response",
+    "two_dof_frequencies",
+    "two_dof_matrices",
+]
 
 
 def _two_dof_parameters(*values):
@@ -85,6 +94,70 @@ def two_dof_frequencies(*, m1, m2, k1, k2):
         raise ValueError(f"the frequencies leave the float range for m1={m1!r}, m2={m2!r}, k1={k1!r}, k2={k2!r}: "
                          "choose units that bring k/m within about 1e-300 to 1e300")
     return w
+
+
+@dataclass(frozen=True, eq=False)
+class ModalAnalysis:
+    r"""Natural frequencies and modes of :math:`K\phi = \omega^2 M\phi`.
+
+    Attributes
+    ----------
+    frequencies : ndarray, shape (n,)
+        Natural frequencies in rad/s, ascending.
+    modes : ndarray, shape (n, n)
+        Mode shapes, one per column, mass-normalized: ``modes.T @ mass @ modes = I``.
+    mass, stiffness : ndarray, shape (n, n)
+        The matrices analysed.
+    """
+
+    frequencies: np.ndarray
+    modes: np.ndarray
+    mass: np.ndarray
+    stiffness: np.ndarray
+
+    @property
+    def frequencies_hz(self):
+        """ndarray, shape (n,): natural frequencies in Hz."""
+        return self.frequencies / (2 * np.pi)
+
+    def to_modal(self, x):
+        r"""Modal coordinates :math:`q = \Phi^T M x` of physical ones (last axis).
+
+        Parameters
+        ----------
+        x : array_like, shape (..., n)
+            Physical coordinates, one degree of freedom per entry of the last axis.
+
+        Returns
+        -------
+        ndarray, shape (..., n)
+        """
+        x = _v.as_float_array(x, "x")
+        n = self.modes.shape[0]
+        if x.ndim == 0 or x.shape[-1] != n:
+            raise ValueError(f"x must have {n} entries (one per degree of freedom) on its last axis, "
+                             f"got shape {x.shape}")
+        with np.errstate(over="ignore", invalid="ignore"):
+            q = x @ (self.mass @ self.modes)
+        if not np.all(np.isfinite(q)):
+            raise ValueError("x is too large: its modal coordinates overflow the float range")
+        return q
+
+    def plot(self, ax=None, *, labels=None):
+        """Bar chart of the mode shapes, one group of bars per degree of freedom.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        labels : list of str, optional
+            Names of the degrees of freedom.
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        return plotting.mode_components(self, ax=ax, labels=labels)
 
 
 def _mass_stiffness(mass, stiffness):

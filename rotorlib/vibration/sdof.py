@@ -22,12 +22,15 @@ Ganguli & Panchore (2016), Sections 1.1-1.4, Eqs. (1.2)-(1.21).
 Rao, *Mechanical Vibrations* (2004), Chapters 2-3.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .. import _validation as _v
-from ..results import FrequencyResponse
+from .. import plotting
 
 __all__ = [
+    "FrequencyResponse",
     "amplification_factor",
     "damping_regime",
     "forced_response",
@@ -352,6 +355,49 @@ def peak_amplification(*, damping_ratio):
     if 2.0 * zeta * zeta >= 1.0:
         return 0.0, 1.0
     return float(np.sqrt(1.0 - 2.0 * zeta * zeta)), float(1.0 / (2.0 * zeta * np.sqrt(1.0 - zeta * zeta)))
+
+
+@dataclass(frozen=True, eq=False)
+class FrequencyResponse:
+    """Steady-state amplification and phase of a damped SDOF system.
+
+    Attributes
+    ----------
+    frequency_ratio : ndarray, shape (n,)
+        β = ω/ω_n.
+    damping_ratio : ndarray, shape (m,)
+        ζ, one row of the tables per value.
+    amplification : ndarray, shape (m, n)
+        Dynamic amplification factor D (dimensionless), Eq. (1.21).
+    phase : ndarray, shape (m, n)
+        Phase lag φ in radians, in [0, π].
+    """
+
+    frequency_ratio: np.ndarray
+    damping_ratio: np.ndarray
+    amplification: np.ndarray
+    phase: np.ndarray
+
+    @property
+    def peak_ratio(self):
+        """ndarray, shape (m,): grid β at which D is largest, per damping ratio."""
+        return self.frequency_ratio[np.argmax(self.amplification, axis=1)]
+
+    def plot(self, ax=None, *, phase=True):
+        """Draw D(β) (the book's Fig. 1.7) and, if ``phase``, φ(β) below it.
+
+        Parameters
+        ----------
+        ax : Axes or pair of Axes, optional
+            Where to draw (a pair, amplification then phase, when ``phase``); new ones when None.
+        phase : bool
+            Also draw the phase angle φ(β) in degrees.
+
+        Returns
+        -------
+        matplotlib Axes, or a pair of them when ``phase`` is true
+        """
+        return plotting.frequency_response(self, ax=ax, phase=phase)
 
 
 def frequency_response(frequency_ratio, *, damping_ratio):

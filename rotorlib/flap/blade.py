@@ -41,10 +41,15 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from . import _validation as _v
-from .results import LinearInflow, PeriodicResponse
+from .. import _validation as _v
+from .. import plotting
+from ..aero import LinearInflow
+from ..exceptions import ConvergenceError
+from ..periodic import PeriodicSystem, harmonic_balance
+from ..results import fourier_series
+from ..stability import floquet, instability_onset
 
-__all__ = ["FlappingBlade", "FlightCondition", "flap_instability_onset", "flight_condition", "hover_flap_roots"]
+__all__ = ["FlappingBlade", "PeriodicResponse", "flap_instability_onset", "hover_flap_roots"]
 
 #: Largest Lock number and rotating flap frequency accepted (real blades: γ 2-15, ν 1-1.2 for the flap mode).
 MAX_LOCK_NUMBER, MAX_FLAP_FREQUENCY = 100.0, 50.0
@@ -92,7 +97,68 @@ def hover_flap_roots(lock_number, *, flap_frequency=1.0):
     return np.array([-d + split, -d - split], dtype=complex)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
+class PeriodicResponse:
+    r"""A periodic response as a Fourier series in azimuth,
+    :math:`\beta(\psi) = \beta_0 + \sum_n(\beta_{nc}\cos n\psi + \beta_{ns}\sin n\psi)`.
+
+    Attributes
+    ----------
+    mean : float
+        β0.
+    cos, sin : ndarray, shape (N,)
+        β_nc and β_ns for n = 1..N (rad).
+    residual : float
+        Largest ``|equation residual|`` of the truncated series on a fine azimuth grid.
+    """
+
+    mean: float
+    cos: np.ndarray
+    sin: np.ndarray
+    residual: float
+
+    @property
+    def n_harmonics(self):
+        """int: N, the number of harmonics kept."""
+        return self.cos.size
+
+    def __call__(self, psi, derivative=0):
+        """β(ψ), or its ``derivative``-th derivative with respect to ψ (0, 1 or 2).
+
+        Parameters
+        ----------
+        psi : array_like
+            Azimuth ψ (rad), any shape.
+        derivative : {0, 1, 2}
+            Order of the ψ-derivative returned.
+
+        Returns
+        -------
+        ndarray, with the shape of ``psi``
+            β (rad), or dⁿβ/dψⁿ (rad per radⁿ).
+        """
+        return fourier_series(psi, self.mean, self.cos, self.sin, derivative)
+
+    def plot(self, ax=None, *, points=361):
+        """β(ψ) over one revolution.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Where to draw (default: a new figure).
+        points : int, optional
+            Azimuths sampled on [0, 2π], 2 to 100000.
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        psi = np.linspace(0.0, 2 * np.pi, _v.bounded_int(points, "points", 2, 100_000))
+        return plotting.time_response(psi, {"β": self(psi)}, ax=ax, xlabel="azimuth ψ [rad]",
+                                      ylabel="flap angle β [rad]")
+
+
+@dataclass(frozen=True, kw_only=True)
 class FlappingBlade:
     """A rigid, centrally hinged blade in hover or forward flight.
 
@@ -178,8 +244,6 @@ class FlappingBlade:
         -------
         PeriodicResponse
         """
-        from .periodic import harmonic_balance
-
         n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, 200, why="20 reach round-off")
         try:
             out = harmonic_balance(self.system(), n_h)
@@ -199,8 +263,6 @@ class FlappingBlade:
         -------
         PeriodicSystem
         """
-        from .periodic import PeriodicSystem
-
         def coefficients(psi):
             return (1.0, *self.coefficients(psi))
 
@@ -227,8 +289,6 @@ class FlappingBlade:
         >>> r.is_stable, round(float(abs(r.multipliers[0])), 4)
         (True, 0.0432)
         """
-        from .stability import floquet
-
         return floquet(self.system().homogeneous(), method=method, n_steps=n_steps)
 
     def classical_coefficients(self):
@@ -294,7 +354,7 @@ class FlappingBlade:
         start = [_v.angle(flap, "flap"), _v.bounded(flap_rate, "flap_rate", -10.0, 10.0)]
         sol = solve_ivp(rhs, (psi[0], psi[-1]), start, t_eval=psi, method="DOP853", rtol=rtol, atol=atol)
         if not sol.success:
-            raise RuntimeError(f"flap integration failed: {sol.message}")
+            raise ConvergenceError(f"flap integration failed: {sol.message}")
         return sol.y[0], sol.y[1]
 
 
@@ -325,8 +385,6 @@ def flap_instability_onset(lock_number, *, flap_frequency=1.0, max_advance_ratio
     >>> round(onset.parameter, 4), onset.kind
     (1.3919, '+1')
     """
-    from .stability import instability_onset
-
     gamma, nu = _lock(lock_number), _nu(flap_frequency)
     if gamma == 0:
         raise ValueError("lock_number must be positive: without aerodynamics (γ = 0) the blade is neutrally "
@@ -341,102 +399,3 @@ def flap_instability_onset(lock_number, *, flap_frequency=1.0, max_advance_ratio
                          "its flap motion hardly decays, so there is no onset to find")
     return instability_onset(
         lambda mu: FlappingBlade(lock_number=gamma, flap_frequency=nu, advance_ratio=mu).floquet(), 0.0, top)
-
-
-@dataclass(frozen=True, eq=False)
-class FlightCondition:
-    """A flapping blade in an inflow that its own thrust induces.
-
-    Attributes
-    ----------
-    blade : FlappingBlade
-        The blade, its ``inflow`` the consistent linear inflow.
-    operating_point : ConsistentInflow
-        The thrust coefficient, the solidity and the inflow, solved together.
-    response : PeriodicResponse
-        The blade's periodic flapping in that inflow (harmonic balance).
-    """
-
-    blade: FlappingBlade
-    operating_point: object
-    response: PeriodicResponse
-
-    @property
-    def thrust_coefficient(self):
-        """float: :math:`C_T` of the blade-element thrust with the flapping included."""
-        return self.operating_point.thrust_coefficient
-
-    @property
-    def thrust_per_solidity(self):
-        """float: blade loading :math:`C_T/\\sigma`."""
-        return self.operating_point.thrust_per_solidity
-
-    @property
-    def coning(self):
-        """float: β0, the mean flap angle (rad)."""
-        return self.response.mean
-
-
-def flight_condition(*, lock_number, solidity, advance_ratio, collective, twist=0.0, cyclic_cos=0.0,
-                     cyclic_sin=0.0, disk_angle=0.0, flap_frequency=1.0, lift_slope=2 * np.pi, model="drees",
-                     n_harmonics=8):
-    r"""A rigid flapping blade whose inflow is the one its thrust induces.
-
-    The thrust of the flapping blade (:func:`~rotorlib.aero.rotor_coefficients`
-    with its flap response) and the momentum inflow
-    (:func:`~rotorlib.aero.linear_inflow`) are solved together by
-    :func:`~rotorlib.aero.consistent_inflow`, each thrust evaluation flapping
-    the blade in the current inflow by harmonic balance.
-
-    Parameters
-    ----------
-    lock_number : float
-        γ in [0, 100].
-    solidity : float
-        σ = N_b c/(πR).
-    advance_ratio : float
-        μ in [0, 1].
-    collective, twist, cyclic_cos, cyclic_sin : float
-        θ0, θtw, θ1c, θ1s in rad.
-    disk_angle : float, optional
-        Shaft (hub-plane) angle α in rad, positive tilted forward.
-    flap_frequency : float, optional
-        ν per rev.
-    lift_slope : float, optional
-        a, per rad (the same a as in the Lock number).
-    model : str, optional
-        Linear inflow model.
-    n_harmonics : int, optional
-        Harmonics of the flap response.
-
-    Returns
-    -------
-    FlightCondition
-
-    Examples
-    --------
-    >>> fc = flight_condition(lock_number=8.0, solidity=0.1, advance_ratio=0.0, collective=0.2, twist=-0.14)
-    >>> round(fc.thrust_per_solidity, 4), round(float(np.degrees(fc.coning)), 2)
-    (0.0344, 1.88)
-    """
-    from .aero import consistent_inflow
-
-    n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, 200)
-    blade_args = dict(lock_number=lock_number, flap_frequency=flap_frequency, advance_ratio=advance_ratio,
-                      collective=collective, twist=twist, cyclic_cos=cyclic_cos, cyclic_sin=cyclic_sin)
-    FlappingBlade(**blade_args)   # validates the blade's arguments once, by name
-
-    def flap(inflow):
-        response = FlappingBlade(**blade_args, inflow=inflow).harmonic_balance(n_h)
-        largest = float(np.max(np.abs(response(np.linspace(0.0, 2 * np.pi, 4 * n_h + 16)))))
-        if largest >= np.pi / 2:
-            shown = ", ".join(f"{k} = {v:.4g}" for k, v in blade_args.items())
-            raise ValueError(f"with these controls ({shown}) the blade flaps to {np.degrees(largest):.0f}°, "
-                             "beyond the small-angle model")
-        return response
-
-    point = consistent_inflow(solidity=solidity, collective=collective, twist=twist, cyclic_cos=cyclic_cos,
-                              cyclic_sin=cyclic_sin, advance_ratio=advance_ratio, disk_angle=disk_angle,
-                              lift_slope=lift_slope, model=model, flap=flap)
-    blade = FlappingBlade(**blade_args, inflow=point.inflow)
-    return FlightCondition(blade=blade, operating_point=point, response=blade.harmonic_balance(n_h))
