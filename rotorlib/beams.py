@@ -31,6 +31,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import _validation as _v
+from .exceptions import ConvergenceError
 
 __all__ = ["BOUNDARIES", "MAX_MODES", "asymptotic_roots", "characteristic_roots", "mode_shape", "natural_frequencies"]
 
@@ -86,7 +87,7 @@ def _root(boundary, n):
     return brentq(f, *bracket(n), xtol=1e-15, rtol=4 * np.finfo(float).eps)
 
 
-def characteristic_roots(boundary, n_modes):
+def characteristic_roots(*, boundary, n_modes):
     r"""Roots :math:`\beta L` of the first ``n_modes`` elastic modes, ascending.
 
     =================  ======================================  ====================
@@ -121,7 +122,7 @@ def characteristic_roots(boundary, n_modes):
 
     Examples
     --------
-    >>> [round(float(r), 6) for r in characteristic_roots("clamped-free", 3)]
+    >>> [round(float(r), 6) for r in characteristic_roots(boundary="clamped-free", n_modes=3)]
     [1.875104, 4.694091, 7.854757]
     """
     boundary = _boundary(boundary)
@@ -131,7 +132,7 @@ def characteristic_roots(boundary, n_modes):
     return np.array([_root(boundary, k) for k in range(1, n_modes + 1)])
 
 
-def asymptotic_roots(boundary, n_modes):
+def asymptotic_roots(*, boundary, n_modes):
     r"""Large-mode approximations of :math:`\beta L`: exact for pinned-pinned,
     :math:`(2n-1)\pi/2` for clamped-free, :math:`(2n+1)\pi/2` for free-free and
     clamped-clamped, :math:`(4n+1)\pi/4` for pinned-free and clamped-pinned.
@@ -142,10 +143,15 @@ def asymptotic_roots(boundary, n_modes):
     boundary : str
         One of :data:`BOUNDARIES`.
     n_modes : int
+        Number of elastic modes, 1 to :data:`MAX_MODES`.
+
+    Returns
+    -------
+    ndarray, shape (n_modes,)
 
     Examples
     --------
-    >>> round(float(asymptotic_roots("clamped-free", 3)[-1]), 6)
+    >>> round(float(asymptotic_roots(boundary="clamped-free", n_modes=3)[-1]), 6)
     7.853982
     """
     boundary = _boundary(boundary)
@@ -160,7 +166,7 @@ def asymptotic_roots(boundary, n_modes):
     }[boundary]
 
 
-def natural_frequencies(boundary, n_modes, *, flexural_stiffness, mass_per_length, length):
+def natural_frequencies(*, boundary, n_modes, flexural_stiffness, mass_per_length, length):
     r"""Natural frequencies :math:`\omega_r = (\beta_r L)^2\sqrt{EI/(mL^4)}` in rad/s.
 
     Parameters
@@ -185,14 +191,15 @@ def natural_frequencies(boundary, n_modes, *, flexural_stiffness, mass_per_lengt
 
     Examples
     --------
-    >>> w = natural_frequencies("pinned-pinned", 2, flexural_stiffness=1.0, mass_per_length=1.0, length=1.0)
+    >>> w = natural_frequencies(boundary="pinned-pinned", n_modes=2, flexural_stiffness=1.0, mass_per_length=1.0,
+    ...                         length=1.0)
     >>> [round(float(v), 6) for v in w / np.pi**2]
     [1.0, 4.0]
     """
     ei = _v.positive(_v.finite_scalar(flexural_stiffness, "flexural_stiffness"), "flexural_stiffness")
     m = _v.positive(_v.finite_scalar(mass_per_length, "mass_per_length"), "mass_per_length")
     length = _v.positive(_v.finite_scalar(length, "length"), "length")
-    roots = characteristic_roots(boundary, n_modes)
+    roots = characteristic_roots(boundary=boundary, n_modes=n_modes)
     with np.errstate(over="ignore", under="ignore"):
         # sqrt(EI/(m L^4)) as sqrt(EI)/sqrt(m)/L^2, so L^4 is never formed
         omega = np.square(roots / length) * (np.sqrt(np.float64(ei)) / np.sqrt(m))
@@ -232,7 +239,7 @@ def _coefficients(boundary, lam):
     rows = [_basis(0.0, lam, k) for k in _END_CONDITIONS[left]] + [_basis(lam, lam, k) for k in _END_CONDITIONS[right]]
     _, s, vt = np.linalg.svd(np.array(rows))
     if s[-1] > 1e-8 * s[0]:  # cannot happen for a converged root; guard against misuse
-        raise RuntimeError(f"no mode at βL = {lam!r} for {boundary} (smallest singular value {s[-1]:.1e})")
+        raise ConvergenceError(f"no mode at βL = {lam!r} for {boundary} (smallest singular value {s[-1]:.1e})")
     coef = vt[-1]
     # unit mean square, (1/L)∫φ² dx = (1/λ) cᵀGc = 1, with the Gram matrix in closed form (any mode number)
     coef = coef / np.sqrt(coef @ _gram(lam) @ coef / lam)
@@ -244,7 +251,7 @@ def _coefficients(boundary, lam):
     raise AssertionError("unreachable: a nonzero mode has a nonzero derivative at x = 0")
 
 
-def mode_shape(boundary, mode, x, *, length, derivative=0):
+def mode_shape(x, *, boundary, mode, length, derivative=0):
     r"""Elastic mode shape :math:`\phi_r(x)` (or a derivative) of a uniform beam.
 
     Normalization: unit mean square, :math:`\frac1L\int_0^L \phi_r^2\,dx = 1`
@@ -255,12 +262,12 @@ def mode_shape(boundary, mode, x, *, length, derivative=0):
 
     Parameters
     ----------
+    x : array_like
+        Positions in [0, length].
     boundary : str
         One of :data:`BOUNDARIES`.
     mode : int
         Elastic mode number, 1 to :data:`MAX_MODES` (rigid-body modes are not counted).
-    x : array_like
-        Positions in [0, length].
     length : float
         L, positive.
     derivative : int, optional
@@ -276,7 +283,7 @@ def mode_shape(boundary, mode, x, *, length, derivative=0):
 
     Examples
     --------
-    >>> round(float(mode_shape("clamped-free", 1, 1.0, length=1.0)), 6)   # tip of the first cantilever mode
+    >>> round(float(mode_shape(1.0, boundary="clamped-free", mode=1, length=1.0)), 6)   # tip of mode 1
     2.0
     """
     boundary = _boundary(boundary)

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validation as _v
+from .._quadrature import gauss
 
 __all__ = ["RotorCoefficients", "bemt_inflow", "rotor_coefficients", "section_loads", "section_velocities",
            "thrust_coefficient_linear"]
@@ -200,9 +201,7 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
         if not callable(flap):
             raise TypeError(f"flap must be callable as flap(psi, derivative), or None; got {flap!r}")
         _v.accepts(flap, "flap", 2, "psi, derivative")
-    x, w = np.polynomial.legendre.leggauss(n_radial)
-    r = cut + 0.5 * (1 - cut) * (x + 1)
-    w = 0.5 * (1 - cut) * w
+    r, w = gauss(n_radial, cut, 1.0)
     psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
     rr, pp = np.meshgrid(r, psi, indexing="ij")
     beta = beta_rate = 0.0

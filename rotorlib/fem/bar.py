@@ -20,6 +20,7 @@ import numpy as np
 from scipy.linalg import solve_banded
 
 from .. import _validation as _v
+from .._quadrature import gauss, over_elements
 
 __all__ = ["MAX_BAR_ELEMENTS", "MAX_GALERKIN_TERMS", "BarSolution", "bar_exact", "bar_fe", "bar_galerkin"]
 
@@ -60,12 +61,6 @@ def _positions(x, length):
     return x
 
 
-def _gauss(lo, hi, n=_POINTS):
-    t, w = np.polynomial.legendre.leggauss(n)
-    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
-    return (0.5 * (hi - lo)[..., None] * (t + 1.0) + lo[..., None]), 0.5 * (hi - lo)[..., None] * w
-
-
 def bar_exact(x, load, *, length=1.0, axial_stiffness=1.0):
     r"""Exact displacement :math:`u(x) = \frac1{EA}\left[\int_0^x t f(t)\,dt + x\int_x^L f(t)\,dt\right]`.
 
@@ -88,8 +83,8 @@ def bar_exact(x, load, *, length=1.0, axial_stiffness=1.0):
     """
     length, ea = _inputs(load, length, axial_stiffness)
     x = _positions(x, length)
-    t1, w1 = _gauss(np.zeros_like(x), x)
-    t2, w2 = _gauss(x, np.full_like(x, length))
+    t1, w1 = gauss(_POINTS, np.zeros_like(x)[..., None], x[..., None])
+    t2, w2 = gauss(_POINTS, x[..., None], np.full_like(x, length)[..., None])
     with np.errstate(over="ignore", invalid="ignore"):
         u = (np.sum(w1 * t1 * _load(load, t1), axis=-1) + x * np.sum(w2 * _load(load, t2), axis=-1)) / ea
     return _finite(u)
@@ -170,7 +165,7 @@ def bar_fe(load, *, n_elements, length=1.0, axial_stiffness=1.0):
                        why="the error between nodes is already ~1e-11 at the limit")
     nodes = np.linspace(0.0, length, n + 1)
     h = length / n
-    x, w = _gauss(nodes[:-1], nodes[1:], 8)
+    x, w = over_elements(nodes, 8)
     s = (x - nodes[:-1, None]) / h
     f_x = _load(load, x)
     fe = np.stack([np.sum(w * f_x * (1 - s), axis=-1), np.sum(w * f_x * s, axis=-1)], axis=-1)
@@ -239,7 +234,7 @@ def bar_galerkin(load, *, n_terms, length=1.0, axial_stiffness=1.0, basis="sine"
 
         def dphi(x):
             return j * (np.asarray(x)[..., None] / length) ** (j - 1) / length
-    x, w = _gauss(np.array(0.0), np.array(length), 4 * n + 40)
+    x, w = gauss(4 * n + 40, 0.0, length)
     slopes = dphi(x)
     stiffness = ea * (slopes * w[:, None]).T @ slopes
     force = (w * _load(load, x)) @ phi(x)

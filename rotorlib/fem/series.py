@@ -41,6 +41,7 @@ from decimal import Decimal, localcontext
 import numpy as np
 
 from .. import _validation as _v
+from ..exceptions import ConvergenceError
 
 __all__ = ["MAX_SERIES_MODES", "MAX_SERIES_SPEED", "frobenius_frequencies"]
 
@@ -90,7 +91,7 @@ def _scan(w, g, root):
             if m > 12 and np.all(np.abs(np.stack(a[-4:])) * m**3 <= 1e-17 * top):
                 break
         else:
-            raise RuntimeError("Frobenius series: the scan did not converge")  # excluded by the bounds
+            raise ConvergenceError("Frobenius series: the scan did not converge")  # excluded by the bounds
         tips.append((d2, d3, top))
     (p2, p3, tp), (q2, q3, tq) = tips
     return p2 * q3 - p3 * q2, np.maximum(tp, 1.0) * np.maximum(tq, 1.0)
@@ -121,7 +122,7 @@ def _characteristic(wbar, speed, hub, root, eps):
             if small >= 4 and m > 12:      # four negligible terms in a row: the tail is negligible too
                 break
         else:
-            raise RuntimeError(f"Frobenius series did not converge in {_MAX_TERMS} terms at ω̄ = {float(wbar):g}")
+            raise ConvergenceError(f"Frobenius series did not converge in {_MAX_TERMS} terms at ω̄ = {float(wbar):g}")
         tips.append((d2, d3))
     (p2, p3), (q2, q3) = tips
     return p2 * q3 - p3 * q2
@@ -176,7 +177,7 @@ def frobenius_frequencies(*, speed, n_modes=5, root="clamped", hub_offset=0.0):
         found, start = [speed * np.sqrt(1.0 + 1.5 * hub / (1.0 - hub))], _SCAN_STEP
     while len(found) < n_modes:
         if start >= _SCAN_LIMIT:
-            raise RuntimeError(f"Frobenius series: only {len(found)} roots below ω̄ = {_SCAN_LIMIT**2:g}")
+            raise ConvergenceError(f"Frobenius series: only {len(found)} roots below ω̄ = {_SCAN_LIMIT**2:g}")
         k = start + _SCAN_STEP * np.arange(65)
         w = k * k
         det, scale = _scan(w, g, root)
@@ -241,9 +242,9 @@ def _refine(w_lo, w_hi, speed, hub, root, scale):
         if fa == 0 or fb == 0:
             return float(a if fa == 0 else b)
         if fa * fb > 0:
-            raise RuntimeError(f"Frobenius series: the bracket [{w_lo:g}, {w_hi:g}] of a root is not confirmed "
+            raise ConvergenceError(f"Frobenius series: the bracket [{w_lo:g}, {w_hi:g}] of a root is not confirmed "
                                "in extended precision")
         w = _illinois(f, a, b, fa, fb, tol, 400)
     if w is None:
-        raise RuntimeError(f"Frobenius series: no convergence in the bracket [{w_lo:g}, {w_hi:g}]")
+        raise ConvergenceError(f"Frobenius series: no convergence in the bracket [{w_lo:g}, {w_hi:g}]")
     return float(w)
