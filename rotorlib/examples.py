@@ -253,7 +253,7 @@ def book_flight_cases():
 SEA_LEVEL_DENSITY = 1.225
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class RotorDimensions:
     r"""Dimensional data of a real rotor, as published, with what follows from them (all keyword arguments).
 

@@ -59,6 +59,11 @@ def section_velocities(r, psi, *, advance_ratio, inflow, flap=0.0, flap_rate=0.0
     flap, flap_rate : float or array_like, optional
         Flap angle β (``|β|`` < π/2 rad) and its rate β' = dβ/dψ (``|β'|`` ≤ 10 per rad) of a rigid blade.
 
+    Returns
+    -------
+    (ndarray, ndarray)
+        :math:`U_T` and :math:`U_P` over ΩR, with the broadcast shape of the inputs.
+
     Examples
     --------
     >>> ut, up = section_velocities(0.5, np.pi / 2, advance_ratio=0.2, inflow=0.05)
@@ -239,6 +244,11 @@ def thrust_coefficient_linear(*, solidity, lift_slope, collective, twist=0.0, cy
     inflow : float
         Uniform λ.
 
+    Returns
+    -------
+    float
+        :math:`C_T`.
+
     Examples
     --------
     >>> round(thrust_coefficient_linear(solidity=0.1, lift_slope=6.0, collective=0.1, inflow=0.05), 12)
@@ -276,6 +286,11 @@ def bemt_inflow(r, pitch, *, solidity, lift_slope=2 * np.pi, climb_ratio=0.0):
         σ and a.
     climb_ratio : float, optional
         :math:`\lambda_c \ge 0` (0 in hover).
+
+    Returns
+    -------
+    ndarray
+        λ(r), with the broadcast shape of ``r`` and ``pitch``.
 
     Examples
     --------

@@ -72,6 +72,10 @@ class SeparableTerm:
         ----------
         psi : array_like
             Azimuth ψ (rad).
+
+        Returns
+        -------
+        ndarray, with the shape of ``psi``
         """
         return fourier_series(_v.as_float_array(psi, "psi"), self.mean, self.cos, self.sin)
 
@@ -82,6 +86,10 @@ class SeparableTerm:
         ----------
         r : array_like
             Radial position r = x/R, in [0, 1].
+
+        Returns
+        -------
+        ndarray, with the shape of ``r``
         """
         return _v.unit_interval(r, "r") ** self.power
 
@@ -105,6 +113,10 @@ class BladeForcing:
         ----------
         multiplies : {"1", "rate", "slope"}
             Which factor the selected terms multiply: the load itself, :math:`\bar w^*` or :math:`\bar w'`.
+
+        Returns
+        -------
+        tuple of SeparableTerm
         """
         if multiplies not in ("1", "rate", "slope"):
             raise ValueError(f"multiplies must be '1', 'rate' or 'slope', got {multiplies!r}")
@@ -123,6 +135,11 @@ class BladeForcing:
             :math:`\bar w^*`, the nondimensional flap rate at the same points (default 0), within ±10.
         slope : float or array_like, optional
             :math:`\bar w'`, the flap slope at the same points (default 0), within ±10.
+
+        Returns
+        -------
+        ndarray
+            F, with the broadcast shape of the inputs.
         """
         r, psi = _v.unit_interval(r, "r"), _v.as_float_array(psi, "psi")
         rate, slope = _v.bounded_array(rate, "rate", -10.0, 10.0), _v.bounded_array(slope, "slope", -10.0, 10.0)

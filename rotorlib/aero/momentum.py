@@ -168,6 +168,11 @@ def hover_inflow(thrust_coefficient):
     thrust_coefficient : float or array_like
         :math:`C_T \ge 0`.
 
+    Returns
+    -------
+    float or ndarray
+        λh, with the shape of ``thrust_coefficient``.
+
     Examples
     --------
     >>> float(hover_inflow(0.005))
@@ -191,6 +196,11 @@ def climb_inflow(thrust_coefficient, *, climb_ratio):
         :math:`\lambda_c = V_c/\Omega R` in [0, 1] (momentum theory is not valid in
         descent, where the flow reverses through the disk).
 
+    Returns
+    -------
+    float
+        λ, the total inflow ratio through the disk.
+
     Examples
     --------
     >>> round(float(climb_inflow(0.005, climb_ratio=0.0)), 12)
@@ -210,6 +220,11 @@ def ideal_power_coefficient(thrust_coefficient, *, induced_power_factor=1.0):
         :math:`C_T \ge 0`.
     induced_power_factor : float, optional
         κ in [1, 10]: 1 for the ideal disk, about 1.15 for a real rotor.
+
+    Returns
+    -------
+    float
+        :math:`C_P` (induced part).
 
     Examples
     --------

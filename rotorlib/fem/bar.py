@@ -76,6 +76,11 @@ def bar_exact(x, load, *, length=1.0, axial_stiffness=1.0):
     length, axial_stiffness : float, optional
         L and EA.
 
+    Returns
+    -------
+    ndarray, with the shape of ``x``
+        u(x), in the units of load·length²/axial_stiffness.
+
     Examples
     --------
     >>> round(float(bar_exact(1.0, lambda x: np.ones_like(x))), 12)   # f0 L^2 / (2 EA)
@@ -154,6 +159,11 @@ def bar_fe(load, *, n_elements, length=1.0, axial_stiffness=1.0):
     length, axial_stiffness : float, optional
         L and EA.
 
+    Returns
+    -------
+    BarSolution
+        Callable as ``sol(x)``; ``sol.strain(x)`` gives u'(x).
+
     Examples
     --------
     >>> sol = bar_fe(lambda x: np.ones_like(x), n_elements=4)
@@ -208,6 +218,11 @@ def bar_galerkin(load, *, n_terms, length=1.0, axial_stiffness=1.0, basis="sine"
     length, axial_stiffness : float, optional
         L and EA.
     basis : {"sine", "polynomial"}
+
+    Returns
+    -------
+    BarSolution
+        Callable as ``sol(x)``; ``sol.strain(x)`` gives u'(x).
 
     Examples
     --------

@@ -83,6 +83,11 @@ def hover_flap_roots(lock_number, *, flap_frequency=1.0):
     flap_frequency : float, optional
         ν per rev, in (0, 50] (1 for a central hinge).
 
+    Returns
+    -------
+    ndarray of complex, shape (2,)
+        The two roots s, per rev.
+
     Examples
     --------
     >>> hover_flap_roots(8.0)
@@ -213,6 +218,11 @@ class FlappingBlade:
         ----------
         psi : array_like
             Azimuth ψ (rad).
+
+        Returns
+        -------
+        (ndarray, ndarray, ndarray)
+            C(ψ), K(ψ), F(ψ), each with the shape of ``psi`` (nondimensional, ψ the clock; F in rad).
         """
         psi = _v.as_float_array(psi, "psi")
         g, mu, nu = self.lock_number, self.advance_ratio, self.flap_frequency
@@ -304,7 +314,12 @@ class FlappingBlade:
             \beta_{1s} &= \theta_{1c} - \frac{\tfrac43\mu\beta_0 + k_x\lambda_i}{1 + \mu^2/2}.
 
         (Derived in the chapter notebook; Johnson 1980, Eq. 5.45, in its own sign
-        conventions.) Returns ``(beta0, beta1c, beta1s)`` in rad.
+        conventions.)
+
+        Returns
+        -------
+        (float, float, float)
+            β0, β1c, β1s in rad.
         """
         if self.flap_frequency != 1.0:
             raise ValueError(f"classical_coefficients needs flap_frequency = 1, got {self.flap_frequency!r}; "
@@ -326,7 +341,7 @@ class FlappingBlade:
     def integrate(self, psi, *, flap=0.0, flap_rate=0.0, rtol=1e-10, atol=1e-12):
         """Time integration of the flap equation from β(ψ0) = ``flap``, β'(ψ0) = ``flap_rate``.
 
-        Integrated with scipy's DOP853. Returns ``(beta, beta_rate)`` arrays.
+        Integrated with scipy's DOP853.
 
         Parameters
         ----------
@@ -338,6 +353,11 @@ class FlappingBlade:
             Initial flap rate β'(ψ0) = dβ/dψ (rad per rad).
         rtol, atol : float
             Relative and absolute tolerances of the integrator.
+
+        Returns
+        -------
+        (ndarray, ndarray), each shape (n,)
+            β (rad) and β' = dβ/dψ at each ``psi``.
         """
         psi = _v.as_float_array(psi, "psi")
         if psi.ndim != 1 or psi.size < 2 or np.any(np.diff(psi) <= 0):

@@ -49,6 +49,22 @@ class FlightCondition:
         """float: β0, the mean flap angle (rad)."""
         return self.response.mean
 
+    def plot(self, ax=None, *, points=361):
+        """The blade's periodic flapping β(ψ) over one revolution (:meth:`PeriodicResponse.plot`).
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Where to draw (default: a new figure).
+        points : int, optional
+            Azimuths sampled on [0, 2π], 2 to 100000.
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        return self.response.plot(ax=ax, points=points)
+
 
 def flight_condition(*, lock_number, solidity, advance_ratio, collective, twist=0.0, cyclic_cos=0.0,
                      cyclic_sin=0.0, disk_angle=0.0, flap_frequency=1.0, lift_slope=2 * np.pi, model="drees",

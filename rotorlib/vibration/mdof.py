@@ -50,6 +50,11 @@ def two_dof_matrices(*, m1, m2, k1, k2):
     k1, k2 : float
         The spring from the ground to mass 1 and the spring between the masses (N/m).
 
+    Returns
+    -------
+    (ndarray, ndarray), each shape (2, 2)
+        M (kg) and K (N/m).
+
     Examples
     --------
     >>> M, K = two_dof_matrices(m1=1.0, m2=2.0, k1=3.0, k2=4.0)
@@ -78,6 +83,11 @@ def two_dof_frequencies(*, m1, m2, k1, k2):
         The two masses (kg), positive.
     k1, k2 : float
         The spring from the ground to mass 1 and the spring between the masses (N/m).
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        ω1 < ω2 in rad/s.
 
     Examples
     --------

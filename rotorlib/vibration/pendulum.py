@@ -92,6 +92,11 @@ def pendulum_period(*, length, amplitude, gravity=STANDARD_GRAVITY):
     gravity : float, optional
         g in m/s².
 
+    Returns
+    -------
+    float
+        The period in s.
+
     Examples
     --------
     >>> round(pendulum_period(length=1.0, amplitude=1e-6, gravity=1.0) / (2 * np.pi), 9)
@@ -114,6 +119,11 @@ def pendulum_energy(theta, theta_dot, *, length, gravity=STANDARD_GRAVITY):
         L in m.
     gravity : float, optional
         g in m/s².
+
+    Returns
+    -------
+    ndarray
+        Energy per unit mass in J/kg, with the broadcast shape of ``theta`` and ``theta_dot``.
     """
     length = _v.positive(_v.finite_scalar(length, "length"), "length")
     gravity = _v.positive(_v.finite_scalar(gravity, "gravity"), "gravity")

@@ -77,6 +77,10 @@ def damping_regime(*, damping_ratio):
     damping_ratio : float
         ζ ≥ 0.
 
+    Returns
+    -------
+    str
+
     Examples
     --------
     >>> damping_regime(damping_ratio=0.2)

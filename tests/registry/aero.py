@@ -1,11 +1,22 @@
 """Registry entries: rotorlib.aero (momentum theory, blade elements, blade forcing)."""
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from rotorlib import aero
-from rotorlib.results import InflowSolution, LinearInflow, PeriodicResponse
+from rotorlib.aero import InflowSolution, LinearInflow
+from rotorlib.flap import PeriodicResponse
 
 from . import Entry
+
+_POLAR_FIG = Figure(figsize=(2.0, 2.0))
+_POLAR = _POLAR_FIG.add_subplot(projection="polar")
+
+
+def _on_clean_polar(**kw):
+    _POLAR.cla()
+    return aero.linear_inflow(0.006, advance_ratio=0.3, disk_angle=0.05).plot(**kw)
+
 
 _FLAP = PeriodicResponse(mean=0.05, cos=np.array([0.01]), sin=np.array([-0.02]), residual=0.0)
 
@@ -23,6 +34,7 @@ ENTRIES = [
                                                                   "wake_skew")}),
     Entry(LinearInflow.__call__, dict(r=np.linspace(0, 1, 4), psi=np.linspace(0, 6, 4)),
           call=lambda **kw: aero.linear_inflow(0.006, advance_ratio=0.3, disk_angle=0.05)(**kw)),
+    Entry(LinearInflow.plot, dict(ax=_POLAR, title="drees"), call=_on_clean_polar, draws=True),
     Entry(InflowSolution, dict(inflow=0.05, induced=0.05, iterations=1, converged=True, residual=0.0,
                                history=np.zeros(2)),
           skip={k: "a record: stores computed values" for k in ("inflow", "induced", "iterations", "converged",

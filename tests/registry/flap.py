@@ -1,6 +1,7 @@
 """Registry entries: rotorlib.flap (the rigid flapping blade)."""
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from rotorlib import aero, flap
 
@@ -9,6 +10,15 @@ from . import Entry
 _BLADE = dict(lock_number=8.0, flap_frequency=1.0, advance_ratio=0.3, collective=0.15, twist=-0.14, cyclic_cos=0.03,
               cyclic_sin=-0.09, inflow=0.02)
 _RECORD = "a record: stores computed values"
+
+
+_FIG = Figure(figsize=(2.0, 1.5))
+_AX = _FIG.add_subplot()
+
+
+def _flight():
+    return flap.flight_condition(lock_number=8.0, solidity=0.1, advance_ratio=0.3, collective=0.15, twist=-0.14,
+                                 n_harmonics=4)
 
 
 def _blade():
@@ -31,6 +41,8 @@ ENTRIES = [
                                       lift_slope=5.7, model="drees", n_harmonics=4), counts=("n_harmonics",)),
     Entry(flap.FlightCondition, dict(blade=None, operating_point=None, response=None),
           skip={"blade": _RECORD, "operating_point": _RECORD, "response": _RECORD}),
+    Entry(flap.FlightCondition.plot, dict(ax=_AX, points=50), counts=("points",), draws=True,
+          call=lambda **kw: (_AX.cla(), _flight().plot(**kw))[1]),
 ]
 ENTRIES.append(Entry(flap.FlappingBlade.system, {}, call=lambda **kw: _blade().system(**kw)))
 # many pieces are valid but slow (the blade's coefficients are Python callables): hypothesis skips those draws

@@ -1,4 +1,5 @@
-"""Registry entries: rotorlib.results, the records of the vibration and flap solvers and fourier_series.
+"""Registry entries: the records of the vibration and flap solvers (re-exported by rotorlib.results) and
+fourier_series.
 
 (BeamModes, CampbellDiagram, LinearInflow and InflowSolution are registered with the fem and aero areas.)
 """
@@ -6,7 +7,7 @@
 import numpy as np
 from matplotlib.figure import Figure
 
-from rotorlib import results
+from rotorlib import flap, results
 from rotorlib import vibration as vib
 
 from . import Entry
@@ -39,24 +40,26 @@ def _modal():
 
 
 def _periodic():
-    return results.PeriodicResponse(**_SERIES, residual=0.0)
+    return flap.PeriodicResponse(**_SERIES, residual=0.0)
 
 
 ENTRIES = [
     Entry(results.fourier_series, dict(psi=np.linspace(0.0, 6.0, 5), **_SERIES, derivative=1),
           counts=("derivative",)),
-    Entry(results.FrequencyResponse, dict(frequency_ratio=None, damping_ratio=None, amplification=None, phase=None),
+    Entry(vib.FrequencyResponse, dict(frequency_ratio=None, damping_ratio=None, amplification=None, phase=None),
           skip=dict.fromkeys(("frequency_ratio", "damping_ratio", "amplification", "phase"), _RECORD)),
-    Entry(results.FrequencyResponse.plot, dict(ax=_PAIR, phase=True),
+    Entry(vib.FrequencyResponse.plot, dict(ax=_PAIR, phase=True),
           call=_cleared(lambda **kw: _frequency_response().plot(**kw)), draws=True),
-    Entry(results.ModalAnalysis, dict(frequencies=None, modes=None, mass=None, stiffness=None),
+    Entry(vib.ModalAnalysis, dict(frequencies=None, modes=None, mass=None, stiffness=None),
           skip=dict.fromkeys(("frequencies", "modes", "mass", "stiffness"), _RECORD)),
-    Entry(results.ModalAnalysis.to_modal, dict(x=np.array([[0.1, -0.2], [0.3, 0.0]])),
+    Entry(vib.ModalAnalysis.to_modal, dict(x=np.array([[0.1, -0.2], [0.3, 0.0]])),
           call=lambda **kw: _modal().to_modal(**kw)),
-    Entry(results.ModalAnalysis.plot, dict(ax=_AX, labels=["m1", "m2"]),
+    Entry(vib.ModalAnalysis.plot, dict(ax=_AX, labels=["m1", "m2"]),
           call=_cleared(lambda **kw: _modal().plot(**kw)), draws=True),
-    Entry(results.PeriodicResponse, dict(mean=None, cos=None, sin=None, residual=None),
+    Entry(flap.PeriodicResponse, dict(mean=None, cos=None, sin=None, residual=None),
           skip=dict.fromkeys(("mean", "cos", "sin", "residual"), _RECORD)),
-    Entry(results.PeriodicResponse.__call__, dict(psi=np.linspace(0.0, 6.0, 5), derivative=2), counts=("derivative",),
+    Entry(flap.PeriodicResponse.__call__, dict(psi=np.linspace(0.0, 6.0, 5), derivative=2), counts=("derivative",),
           call=lambda **kw: _periodic()(**kw)),
 ]
+ENTRIES.append(Entry(flap.PeriodicResponse.plot, dict(ax=_AX, points=50), counts=("points",),
+                     call=_cleared(lambda **kw: _periodic().plot(**kw)), draws=True))
