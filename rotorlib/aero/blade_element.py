@@ -182,7 +182,7 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
         Use the linearized section loads.
     flap : callable, optional
         ``flap(psi, derivative)``: the flap angle β (derivative 0) and its rate
-        β' (derivative 1), e.g. a :class:`~rotorlib.results.PeriodicResponse`.
+        β' (derivative 1), e.g. a :class:`~rotorlib.flap.PeriodicResponse`.
     n_radial, n_azimuth : int
         Quadrature points, each at most 2000.
 

@@ -183,7 +183,7 @@ class FlappingBlade:
     collective, twist, cyclic_cos, cyclic_sin : float
         θ0, θtw, θ1c, θ1s.
     inflow : float or LinearInflow
-        Uniform λ, or a :class:`~rotorlib.results.LinearInflow`.
+        Uniform λ, or a :class:`~rotorlib.aero.LinearInflow`.
     """
 
     lock_number: float
