@@ -97,7 +97,7 @@ def test_named_refusals():
     with pytest.raises(ValueError, match="ax must be a polar Axes"):
         rl.plotting.disk_map(lambda r, psi: r, ax=fig.add_subplot())
     with pytest.raises(ValueError, match=r"n_modes must be an integer in \[1, 50\]"):
-        rl.beams.uniform_modes("clamped-free", 10**6)
+        rl.beams.uniform_modes(boundary="clamped-free", n_modes=10**6)
     with pytest.raises(ValueError, match="where must be 'auto', 'right', 'below' or 'inside'"):
         rl.plotting.legend(ax=fig.add_subplot(), where="top")
 
@@ -130,11 +130,11 @@ def test_records_are_duck_typed_and_refused_by_the_missing_field():
 
 
 def test_beam_modes_draw_what_beams_computed():
-    modes = rl.beams.uniform_modes("clamped-free", 3, length=2.0, points=11)
+    modes = rl.beams.uniform_modes(boundary="clamped-free", n_modes=3, length=2.0, points=11)
     ax = modes.plot(ax=Figure().add_subplot())
     x = np.linspace(0.0, 2.0, 11)
     for r, line in enumerate(ax.get_lines()[:3], start=1):
-        assert np.array_equal(line.get_ydata(), rl.beams.mode_shape("clamped-free", r, x, length=2.0))
+        assert np.array_equal(line.get_ydata(), rl.beams.mode_shape(x, boundary="clamped-free", mode=r, length=2.0))
         assert np.allclose(line.get_xdata(), x / 2.0, rtol=0, atol=1e-15)
 
 

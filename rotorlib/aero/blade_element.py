@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validation as _v
+from .._quadrature import gauss
 
 __all__ = ["RotorCoefficients", "bemt_inflow", "rotor_coefficients", "section_loads", "section_velocities",
            "thrust_coefficient_linear"]
@@ -57,6 +58,11 @@ def section_velocities(r, psi, *, advance_ratio, inflow, flap=0.0, flap_rate=0.0
         λ, uniform, or a function ``inflow(r, psi)`` such as :func:`~rotorlib.aero.linear_inflow`'s result.
     flap, flap_rate : float or array_like, optional
         Flap angle β (``|β|`` < π/2 rad) and its rate β' = dβ/dψ (``|β'|`` ≤ 10 per rad) of a rigid blade.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        :math:`U_T` and :math:`U_P` over ΩR, with the broadcast shape of the inputs.
 
     Examples
     --------
@@ -176,7 +182,7 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
         Use the linearized section loads.
     flap : callable, optional
         ``flap(psi, derivative)``: the flap angle β (derivative 0) and its rate
-        β' (derivative 1), e.g. a :class:`~rotorlib.results.PeriodicResponse`.
+        β' (derivative 1), e.g. a :class:`~rotorlib.flap.PeriodicResponse`.
     n_radial, n_azimuth : int
         Quadrature points, each at most 2000.
 
@@ -200,9 +206,7 @@ def rotor_coefficients(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cycli
         if not callable(flap):
             raise TypeError(f"flap must be callable as flap(psi, derivative), or None; got {flap!r}")
         _v.accepts(flap, "flap", 2, "psi, derivative")
-    x, w = np.polynomial.legendre.leggauss(n_radial)
-    r = cut + 0.5 * (1 - cut) * (x + 1)
-    w = 0.5 * (1 - cut) * w
+    r, w = gauss(n_radial, cut, 1.0)
     psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
     rr, pp = np.meshgrid(r, psi, indexing="ij")
     beta = beta_rate = 0.0
@@ -239,6 +243,11 @@ def thrust_coefficient_linear(*, solidity, lift_slope, collective, twist=0.0, cy
         μ.
     inflow : float
         Uniform λ.
+
+    Returns
+    -------
+    float
+        :math:`C_T`.
 
     Examples
     --------
@@ -277,6 +286,11 @@ def bemt_inflow(r, pitch, *, solidity, lift_slope=2 * np.pi, climb_ratio=0.0):
         σ and a.
     climb_ratio : float, optional
         :math:`\lambda_c \ge 0` (0 in hover).
+
+    Returns
+    -------
+    ndarray
+        λ(r), with the broadcast shape of ``r`` and ``pitch``.
 
     Examples
     --------

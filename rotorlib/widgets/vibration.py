@@ -150,10 +150,10 @@ def beam_mode_explorer(fig, *, boundary, mode):
     matplotlib Axes
     """
     mode = _v.bounded_int(mode, "mode", 1, MAX_MODE, why="801 points along the beam resolve no more")
-    lam = float(characteristic_roots(boundary, mode)[-1])
+    lam = float(characteristic_roots(boundary=boundary, n_modes=mode)[-1])
     x = np.linspace(0.0, 1.0, 801)
-    phi = mode_shape(boundary, mode, x, length=1.0)
-    curvature = mode_shape(boundary, mode, x, length=1.0, derivative=2) / lam**2
+    phi = mode_shape(x, boundary=boundary, mode=mode, length=1.0)
+    curvature = mode_shape(x, boundary=boundary, mode=mode, length=1.0, derivative=2) / lam**2
     inner = np.flatnonzero(np.sign(phi[1:-2]) != np.sign(phi[2:-1])) + 1
     return plotting.beam_mode_frame(fig, x, phi, curvature, nodes=x[inner],
                                     title=f"{boundary}, mode {mode}: βL = {lam:.6f}, ω = {lam**2:.4g} √(EI/mL⁴)")

@@ -18,6 +18,6 @@ ENTRIES = [
     Entry(beams.UniformBeamModes, dict(boundary=None, length=None, x=None, shapes=None, roots=None),
           skip={k: "a record: stores computed values" for k in ("boundary", "length", "x", "shapes", "roots")}),
     Entry(beams.UniformBeamModes.plot, dict(ax=None),
-          call=lambda **kw: beams.uniform_modes("clamped-free", 2, points=9).plot(**kw), draws=True,
+          call=lambda **kw: beams.uniform_modes(boundary="clamped-free", n_modes=2, points=9).plot(**kw), draws=True,
           skip={"ax": "a matplotlib Axes (None draws a new figure)"}),
 ]
