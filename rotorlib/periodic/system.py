@@ -25,22 +25,17 @@ for shape and finiteness too, and its errors name the system.
 Ganguli & Panchore (2016), Eqs. (2.60)-(2.61), (3.2)-(3.3), (4.29)-(4.33).
 """
 
-import warnings
-from dataclasses import dataclass
 from typing import ClassVar, NamedTuple
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.optimize
 
-from . import _validation as _v
+from .. import _validation as _v
+from ._linalg import constant as _constant
+from ._linalg import first_order
 
-__all__ = ["Coefficients", "HarmonicResponse", "PeriodicSystem", "harmonic_balance"]
+__all__ = ["MASS_RCOND", "MAX_DOF", "PERIODICITY_RTOL", "Coefficients", "PeriodicSystem", "as_system"]
 
-#: Most harmonics of :func:`harmonic_balance`.
-MAX_HARMONICS = 200
-#: Most unknowns (degrees of freedom × (2N + 1)) of one harmonic-balance solve (a dense matrix of 64 MB).
-MAX_UNKNOWNS = 3000
 #: Most degrees of freedom of a system.
 MAX_DOF = 10_000
 #: Coefficients must repeat with the period to this relative tolerance: at 32 sampled azimuths ψ,
@@ -414,15 +409,7 @@ class PeriodicSystem:
         ndarray, shape (2n, 2n) or (m, 2n, 2n)
         """
         mass, damping, stiffness, _ = self.at(psi)
-        n = self._n
-        right = np.concatenate([stiffness, damping], axis=-1)
-        if mass.ndim == 3 and _constant(mass):     # one solve with M for every azimuth
-            lower = -np.linalg.solve(mass[0], right.transpose(1, 0, 2).reshape(n, -1))
-            lower = lower.reshape(n, mass.shape[0], 2 * n).transpose(1, 0, 2)
-        else:
-            lower = -np.linalg.solve(mass, right)
-        upper = np.broadcast_to(np.concatenate([np.zeros((n, n)), np.eye(n)], axis=-1), lower.shape)
-        return np.concatenate([upper, lower], axis=-2)
+        return first_order(mass, damping, stiffness)
 
     def homogeneous(self):
         """The same system with F = 0 (for stability analysis).
@@ -442,153 +429,35 @@ class PeriodicSystem:
         return f"PeriodicSystem(n_dof={self._n}, period={self._period:.6g}, {kinds})"
 
 
-@dataclass(frozen=True, eq=False)
-class HarmonicResponse:
-    r"""A periodic response of n degrees of freedom as Fourier series, :math:`q(\psi) = a_0 + \sum_k(a_k\cos k\omega\psi
-    + b_k\sin k\omega\psi)`, ω = 2π/T (from :func:`harmonic_balance`).
-
-    Attributes
-    ----------
-    mean : ndarray, shape (n,)
-        :math:`a_0`.
-    cos, sin : ndarray, shape (n, N)
-        :math:`a_k` and :math:`b_k` for k = 1..N.
-    period : float
-        T.
-    residual : float
-        Largest ``|M q'' + C q' + K q − F|`` of the truncated series on a grid finer than the solve's.
-    """
-
-    mean: np.ndarray
-    cos: np.ndarray
-    sin: np.ndarray
-    period: float
-    residual: float
-
-    @property
-    def n_harmonics(self):
-        """int: N, the number of harmonics kept."""
-        return self.cos.shape[1]
-
-    def __call__(self, psi, derivative=0):
-        """q(ψ), or its ``derivative``-th ψ-derivative (0, 1 or 2).
-
-        Parameters
-        ----------
-        psi : float or array_like, shape (m,)
-            Times ψ (any real; the series is periodic).
-        derivative : {0, 1, 2}
-            Order of the ψ-derivative returned.
-
-        Returns
-        -------
-        ndarray, shape (n, m), or (m,) for one degree of freedom (no m axis for a scalar ``psi``)
-        """
-        psi = _v.as_float_array(psi, "psi")
-        if psi.ndim > 1 or psi.size > 1_000_000:
-            raise ValueError(f"psi must be a number or a 1-D array of at most 1000000 times, got shape {psi.shape}")
-        derivative = _v.bounded_int(derivative, "derivative", 0, 2)
-        basis = _fourier_basis(np.atleast_1d(psi), self.n_harmonics, 2 * np.pi / self.period)[derivative]
-        out = np.concatenate([self.mean[:, None], self.cos, self.sin], axis=1) @ basis.T
-        out = out.reshape(out.shape[0], *psi.shape)
-        return out[0] if out.shape[0] == 1 else out
-
-
-def _constant(stack):
-    """Whether a stack of matrices (m, n, n) holds the same matrix at every azimuth."""
-    return stack.shape[0] > 1 and bool(np.all(stack == stack[:1]))
-
-
-def _fourier_basis(psi, n_harmonics, omega):
-    """[1, cos kωψ, sin kωψ] (k = 1..N) at the points ``psi`` and its first two derivatives: three (m, 2N+1)."""
-    k = omega * np.arange(1, n_harmonics + 1)
-    ph = np.outer(psi, k)
-    c, s = np.cos(ph), np.sin(ph)
-    zero, one = np.zeros((psi.size, 1)), np.ones((psi.size, 1))
-    return (np.hstack([one, c, s]), np.hstack([zero, -s * k, c * k]), np.hstack([zero, -c * k**2, -s * k**2]))
-
-
-def harmonic_balance(system, n_harmonics=12):
-    r"""The periodic response of ``system`` as N harmonics, by Galerkin harmonic balance (Eq. (1.107), n dof).
-
-    The residual of :math:`q = a_0 + \sum_{k\le N}(a_k\cos k\omega\psi + b_k\sin k\omega\psi)` in
-    :math:`Mq'' + C(\psi)q' + K(\psi)q = F(\psi)` is made orthogonal to 1, cos kωψ and sin kωψ (k ≤ N), with
-    the projections summed on 4N + 64 equally spaced times: exact when the coefficients are trigonometric
-    polynomials of degree below 2N + 64 (a rotor's are of degree 4 or less), spectrally accurate otherwise. A
-    method independent of the time elements (:func:`rotorlib.timefe.periodic_response`), with an error that
-    falls geometrically with N for smooth coefficients.
+def as_system(value, name="system", *, alternative=None):
+    """``value`` if it is a :class:`PeriodicSystem`; otherwise the one refusal every consumer gives.
 
     Parameters
     ----------
-    system : PeriodicSystem
-        The system, with its forcing.
-    n_harmonics : int, optional
-        N, 1 to 200 (at most 3000 unknowns, n (2N + 1)).
+    value : object
+        The argument to check.
+    name : str, optional
+        The argument's name, for the message.
+    alternative : str, optional
+        What else the consumer accepts, named in the message (e.g. ``"a callable psi -> A(psi)"``).
 
     Returns
     -------
-    HarmonicResponse
+    PeriodicSystem
+        ``value`` itself.
 
     Raises
     ------
-    ValueError
-        When the harmonic-balance matrix is singular (a free periodic motion: undamped at resonance).
+    TypeError
+        "<name> must be a rotorlib.periodic.PeriodicSystem, got ..." (with " or <alternative>" when given).
 
     Examples
     --------
-    >>> r = harmonic_balance(PeriodicSystem(1.0, 2.0, 3.0, lambda psi: np.sin(psi) + np.cos(psi)), 3)
-    >>> round(float(r.sin[0, 0]), 12), abs(float(r.cos[0, 0])) < 1e-14      # exact: sin(ψ)/2
-    (0.5, True)
+    >>> as_system(PeriodicSystem(1.0, 0.0, 1.0)).n_dof
+    1
     """
-    if not isinstance(system, PeriodicSystem):
-        raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem, got {_v.describe(system)}")
-    n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, MAX_HARMONICS)
-    n, period = system.n_dof, system.period
-    size = n * (2 * n_h + 1)
-    if size > MAX_UNKNOWNS:
-        raise ValueError(f"n_harmonics = {n_h} gives {size} unknowns for {n} degrees of freedom; at most "
-                         f"{MAX_UNKNOWNS} are allowed (lower n_harmonics)")
-    omega = 2 * np.pi / period
-    m = 4 * n_h + 64
-    psi = period * np.arange(m) / m
-    basis, d1, d2 = _fourier_basis(psi, n_h, omega)
-    mass, damping, stiffness, forcing = system.at(psi)
-    # G[i a, j b] = sum_p basis_i(p) [M d2_j + C d1_j + K basis_j](p)_ab: the Galerkin matrix, unknowns (j, b)
-    operator = (mass[:, :, None, :] * d2[:, None, :, None] + damping[:, :, None, :] * d1[:, None, :, None]
-                + stiffness[:, :, None, :] * basis[:, None, :, None])                    # (p, a, j, b)
-    matrix = (basis.T @ operator.reshape(m, -1)).reshape(size, size)
-    rhs = (basis.T @ forcing).ravel()
-    solution = None
-    if np.all(np.isfinite(matrix)):
-        rows = _reciprocal(np.abs(matrix).max(axis=1))       # equilibrate, so that the condition estimate is
-        scaled = rows[:, None] * matrix                      # independent of the period's units
-        cols = _reciprocal(np.abs(scaled).max(axis=0))
-        scaled *= cols[None, :]
-        with warnings.catch_warnings():     # a singular matrix is refused below, by its condition estimate
-            warnings.simplefilter("ignore", sla.LinAlgWarning)
-            lu, piv = sla.lu_factor(scaled, check_finite=False)
-        rcond, _ = sla.lapack.dgecon(lu, np.linalg.norm(scaled, 1), norm="1")
-        if rcond > 1e-13:
-            solution = (cols * sla.lu_solve((lu, piv), rows * rhs, check_finite=False)).reshape(2 * n_h + 1, n)
-    if solution is None:
-        raise ValueError("no unique periodic solution: the harmonic-balance matrix of system is singular (the "
-                         "homogeneous system has a free periodic motion, e.g. undamped and forced at resonance)")
-    coef = solution.T                                                              # (n, 2N+1)
-    fine = period * np.arange(3 * m) / (3 * m)
-    fb, f1, f2 = _fourier_basis(fine, n_h, omega)
-    q, dq, ddq = (coef @ b.T for b in (fb, f1, f2))                                 # (n, 3m)
-    mf, cf, kf, ff = system.at(fine)
-    res = (np.einsum("pab,bp->ap", mf, ddq) + np.einsum("pab,bp->ap", cf, dq) + np.einsum("pab,bp->ap", kf, q)
-           - ff.T)
-    parts = [coef[:, 0].copy(), coef[:, 1:n_h + 1].copy(), coef[:, n_h + 1:].copy()]
-    for array in parts:
-        array.setflags(write=False)
-    return HarmonicResponse(mean=parts[0], cos=parts[1], sin=parts[2], period=float(period),
-                            residual=float(np.max(np.abs(res))))
+    if not isinstance(value, PeriodicSystem):
+        extra = f" or {alternative}" if alternative else ""
+        raise TypeError(f"{name} must be a rotorlib.periodic.PeriodicSystem{extra}, got {_v.describe(value)}")
+    return value
 
-
-def _reciprocal(maxima):
-    """1 / max|entry| per row or column (1 where it is zero): the equilibration factors."""
-    out = np.ones_like(maxima)
-    np.divide(1.0, maxima, out=out, where=maxima > 0)
-    return out
