@@ -28,20 +28,50 @@ Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I* (1993), S
 """
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from . import _validation as _v
-from .periodic import PeriodicSystem
-from .results import RK4Result
+from .periodic import as_system
 
-__all__ = ["MAX_STEPS", "rk4", "rk4_system"]
+__all__ = ["MAX_STEPS", "RK4Result", "rk4", "rk4_system"]
 
 #: The most steps one call takes (about a minute of Python-level stepping on a small system).
 MAX_STEPS = 10**7
 _MAX_STORED = 5 * 10**7   # floats kept in the result (400 MB); beyond that, save_every must thin the output
 _MAX_STATES = 10**6
 _CACHE_FLOATS = 2 * 10**7  # floats of the per-stage state matrices rk4_system keeps for one period
+
+
+@dataclass(frozen=True, eq=False)
+class RK4Result:
+    """A fixed-step Runge-Kutta march, laid out as ``scipy.integrate.solve_ivp``'s result.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n_t,)
+        The kept times, from t0 to t_end (every ``save_every``-th step).
+    y : ndarray, shape (n, n_t)
+        The state at those times, one column per time (for a second-order
+        system marched in first-order form: q in the first n_dof rows, q' below).
+    step : float
+        The step h asked for.
+    last_step : float
+        The length of the last step: h, or less when the span is not a whole
+        number of steps (the march ends exactly at t_end).
+    n_steps : int
+        Steps taken.
+    nfev : int
+        Right-hand-side evaluations (4 per step).
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    step: float
+    last_step: float
+    n_steps: int
+    nfev: int
 
 
 class _NonFinite(ValueError):
@@ -259,13 +289,10 @@ def _first_order(system, step, n_steps):
     if not exact or slots * (2 * n) ** 2 > _CACHE_FLOATS or slots > 2 * n_steps + 2:
         return direct
     psi = np.arange(slots) * half
-    mass, damping, stiffness, forcing = system.at(psi)
-    solved = np.linalg.solve(mass, np.concatenate([stiffness, damping, forcing[:, :, None]], axis=-1))
-    a = np.zeros((slots, 2 * n, 2 * n))
-    a[:, :n, n:] = np.eye(n)
-    a[:, n:, :] = -solved[:, :, :2 * n]
+    mass, _, _, forcing = system.at(psi)
+    a = system.state_matrix(psi)            # the one state matrix (rotorlib.periodic)
     b = np.zeros((slots, 2 * n))
-    b[:, n:] = solved[:, :, 2 * n]
+    b[:, n:] = np.linalg.solve(mass, forcing[:, :, None])[:, :, 0]
 
     def cached(psi, x):
         position = psi / half
@@ -326,9 +353,7 @@ def rk4_system(system, *, q0, v0, t_end, step, save_every=1):
     >>> round(float(out.y[0, -1]), 6)   # the steady state sin(ψ)/2 at ψ = 20π
     0.0
     """
-    if not isinstance(system, PeriodicSystem):
-        raise TypeError(f"system must be a rotorlib.periodic.PeriodicSystem, got {system!r:.60}")
-    n = system.n_dof
+    n = as_system(system).n_dof
     start = []
     for name, value in (("q0", q0), ("v0", v0)):
         array = _v.as_float_array(value, name)
