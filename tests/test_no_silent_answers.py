@@ -18,7 +18,7 @@ def _drifting():
 @pytest.mark.parametrize("consume", [
     lambda s: rl.integrate.rk4_system(s, q0=0.0, v0=0.0, t_end=40 * np.pi, step=np.pi / 32),
     lambda s: rl.stability.floquet(s.homogeneous()),
-    lambda s: rl.periodic.harmonic_balance(s, 4),
+    lambda s: rl.periodic.harmonic_balance(s, n_harmonics=4),
     lambda s: rl.timefe.periodic_response(s),
 ])
 def test_coefficients_that_do_not_repeat_are_refused_before_any_solver(consume):

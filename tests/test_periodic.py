@@ -136,7 +136,7 @@ def test_harmonic_balance_of_a_constant_system_is_its_frequency_response():
     m, c, k = np.diag([3.0, 4.0]), np.array([[1.0, 0.2], [0.2, 0.5]]), np.array([[5.0, -1.0], [-1.0, 9.0]])
     f1, f3 = np.array([1.0, 2.0]), np.array([0.5, -1.0])
     system = PeriodicSystem(m, c, k, lambda psi: f1 * np.cos(psi) + f3 * np.sin(3 * psi))
-    out = harmonic_balance(system, 5)
+    out = harmonic_balance(system, n_harmonics=5)
     x1 = np.linalg.solve(k - m + 1j * c, f1)             # cos ψ = Re e^{iψ}
     x3 = np.linalg.solve(k - 9 * m + 3j * c, -1j * f3)   # sin 3ψ = Re(-i e^{3iψ})
     psi = np.linspace(0.0, 2 * np.pi, 50)
@@ -151,4 +151,4 @@ def test_harmonic_balance_refuses_a_free_periodic_motion():
     from rotorlib.periodic import harmonic_balance
 
     with pytest.raises(ValueError, match="singular"):
-        harmonic_balance(PeriodicSystem(1.0, 0.0, 4.0, lambda psi: np.cos(2 * psi)), 3)
+        harmonic_balance(PeriodicSystem(1.0, 0.0, 4.0, lambda psi: np.cos(2 * psi)), n_harmonics=3)

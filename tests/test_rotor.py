@@ -87,7 +87,7 @@ def test_time_elements_agree_with_harmonic_balance_and_a_converged_march(case2):
     system = case2.model.system()
     fe = np.asarray(case2.response.evaluate(_FINE))
     # harmonic balance, an independent method: 16 harmonics reach its round-off (residual ~1e-15)
-    hb = harmonic_balance(system, 16)
+    hb = harmonic_balance(system, n_harmonics=16)
     assert hb.residual < 1e-12
     assert np.max(np.abs(hb(_FINE) - fe)) < 1e-10
     # RK4 from rest, 12 revolutions at 256 steps/rev: the transient (slowest decay ~0.3/rad) is below 1e-9 and

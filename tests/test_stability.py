@@ -8,6 +8,7 @@ import scipy.special
 from rotorlib import stability as st
 from rotorlib.flap import FlappingBlade, flap_instability_onset, hover_flap_roots
 from rotorlib.periodic import PeriodicSystem
+from rotorlib.stability._expm import expm_stack
 
 
 def mathieu(a, q):
@@ -76,7 +77,7 @@ def test_mathieu_transition_curves(q):
     for kind, orders in (("a", (0, 1, 2)), ("b", (1, 2))):
         for m in orders:
             a = (scipy.special.mathieu_a if kind == "a" else scipy.special.mathieu_b)(m, q)
-            r = st.floquet(mathieu(a, q), np.pi)
+            r = st.floquet(mathieu(a, q), period=np.pi)
             # reference: scipy's characteristic values; on them the multipliers are a double (-1)^m
             assert abs(np.trace(r.transition_matrix) - 2.0 * (-1) ** m) < 1e-8, (kind, m, q)
 
@@ -110,7 +111,7 @@ def test_constant_coefficients_multipliers():
     a = st.state_matrix(np.diag([1.0, 2.0]), np.array([[0.2, 0.1], [0.1, 0.3]]), np.array([[4.0, -1.0], [-1.0, 3.0]]))
     period = 1.7
     for method in st.METHODS:
-        r = st.floquet(lambda psi: a, period, method=method)
+        r = st.floquet(lambda psi: a, period=period, method=method)
         expected = np.exp(np.linalg.eigvals(a) * period)  # reference: μ = exp(λT), λ from numpy's eigvals
         np.testing.assert_allclose(np.sort_complex(r.multipliers), np.sort_complex(expected), rtol=0, atol=1e-12)
         assert r.period == period and r.method == method
@@ -131,10 +132,10 @@ def test_hover_flap_exponents_match_roots():
 
 
 def test_floquet_unstable_and_periodic_system_period():
-    r = st.floquet(mathieu(1.0, 1.0), np.pi)  # inside the first instability tongue (a=1, q=1)
+    r = st.floquet(mathieu(1.0, 1.0), period=np.pi)  # inside the first instability tongue (a=1, q=1)
     assert not r.is_stable and np.abs(r.multipliers[0]) > 1
     system = _damped_two_dof()
-    np.testing.assert_array_equal(st.floquet(system, 2 * np.pi).transition_matrix,
+    np.testing.assert_array_equal(st.floquet(system, period=2 * np.pi).transition_matrix,
                                   st.floquet(system).transition_matrix)
 
 
@@ -146,7 +147,7 @@ def test_plots():
 
     st.eigen_stability(st.state_matrix(1.0, 0.2, 4.0)).plot()
     st.root_locus(lambda d: st.state_matrix(1.0, d, 1.0), np.linspace(0, 3, 7)).plot()
-    st.floquet(mathieu(1.0, 1.0), np.pi).plot()
+    st.floquet(mathieu(1.0, 1.0), period=np.pi).plot()
     plt.close("all")
 
 
@@ -161,22 +162,25 @@ def test_plots():
     (lambda: st.root_locus(3.0, [1.0]), TypeError, "build"),
     (lambda: st.root_locus(lambda p: np.eye(2), []), ValueError, "parameter_values"),
     (lambda: st.root_locus(lambda p: np.eye(2) if p < 1 else np.eye(3), [0.0, 2.0]), ValueError, "p = 2"),
-    (lambda: st.floquet(mathieu(1, 1), np.pi, method="rk4"), ValueError, "piecewise-exponential"),
-    (lambda: st.floquet(mathieu(1, 1), np.pi, method="piecewise-exponential", n_steps=0), ValueError, "n_steps"),
-    (lambda: st.floquet(mathieu(1, 1), np.pi, method="piecewise-exponential", n_steps=10**9), ValueError, "n_steps"),
-    (lambda: st.floquet(mathieu(1, 1), np.pi, method="dop853", n_steps=10), ValueError, "n_steps"),
-    (lambda: st.floquet(mathieu(1, 1), 0.0), ValueError, "period"),
-    (lambda: st.floquet(mathieu(1, 1), -1.0), ValueError, "period"),
+    (lambda: st.floquet(mathieu(1, 1), period=np.pi, method="rk4"), ValueError, "piecewise-exponential"),
+    (lambda: st.floquet(mathieu(1, 1), period=np.pi, method="piecewise-exponential", n_steps=0), ValueError, "n_steps"),
+    (lambda: st.floquet(mathieu(1, 1), period=np.pi, method="piecewise-exponential", n_steps=10**9), ValueError,
+     "n_steps"),
+    (lambda: st.floquet(mathieu(1, 1), period=np.pi, method="dop853", n_steps=10), ValueError, "n_steps"),
+    (lambda: st.floquet(mathieu(1, 1), period=0.0), ValueError, "period"),
+    (lambda: st.floquet(mathieu(1, 1), period=-1.0), ValueError, "period"),
     (lambda: st.floquet(mathieu(1, 1)), ValueError, "period"),
-    (lambda: st.floquet("A", 1.0), TypeError, "system"),
-    (lambda: st.floquet(lambda t: np.ones((2, 3)), 1.0), ValueError, "system"),
-    (lambda: st.floquet(lambda t: np.eye(2) * (np.nan if t > 0.5 else 1.0), 1.0), ValueError,
+    (lambda: st.floquet("A", period=1.0), TypeError, "system"),
+    (lambda: st.floquet(lambda t: np.ones((2, 3)), period=1.0), ValueError, "system"),
+    (lambda: st.floquet(lambda t: np.eye(2) * (np.nan if t > 0.5 else 1.0), period=1.0), ValueError,
      "system returned a value that is not finite at psi = 0.6"),
-    (lambda: st.floquet(lambda t: np.eye(2) if t < 0.5 else np.eye(3), 1.0, method="piecewise-exponential",
+    (lambda: st.floquet(lambda t: np.eye(2) if t < 0.5 else np.eye(3), period=1.0, method="piecewise-exponential",
                         n_steps=4), ValueError, "system must return shape"),
-    (lambda: st.floquet(lambda t: np.eye(2) * (1 + 0.05 * t), 1.0), ValueError, "system.* not periodic with period"),
-    (lambda: st.floquet(lambda t: np.eye(2) * np.cos(t), np.pi), ValueError, "system.* not periodic with period"),
-    (lambda: st.floquet(_damped_two_dof(), 3.0), ValueError, "period"),
+    (lambda: st.floquet(lambda t: np.eye(2) * (1 + 0.05 * t), period=1.0), ValueError,
+     "system.* not periodic with period"),
+    (lambda: st.floquet(lambda t: np.eye(2) * np.cos(t), period=np.pi), ValueError,
+     "system.* not periodic with period"),
+    (lambda: st.floquet(_damped_two_dof(), period=3.0), ValueError, "period"),
 ])
 def test_bad_input(call, exc, word):
     with pytest.raises(exc, match=word):
@@ -187,12 +191,12 @@ def test_bad_input(call, exc, word):
 
 def test_magnus_sixth_order_and_adaptive_accuracy():
     f = mathieu(1.3, 1.0)
-    reference = st.floquet(f, np.pi, method="dop853").transition_matrix   # independent: DOP853 at rtol 1e-12
+    reference = st.floquet(f, period=np.pi, method="dop853").transition_matrix   # independent: DOP853 at rtol 1e-12
     steps = np.array([8, 16, 32, 64])
-    errors = [np.max(np.abs(st.floquet(f, np.pi, n_steps=k).transition_matrix - reference)) for k in steps]
+    errors = [np.max(np.abs(st.floquet(f, period=np.pi, n_steps=k).transition_matrix - reference)) for k in steps]
     slope = -np.polyfit(np.log(steps), np.log(errors), 1)[0]
     assert 5.8 < slope < 6.3, slope          # Blanes et al. (2009): the 3-node Magnus step is of order 6
-    adaptive = st.floquet(f, np.pi)
+    adaptive = st.floquet(f, period=np.pi)
     assert adaptive.method == "magnus" and 64 <= adaptive.n_steps <= 512
     # the DOP853 reference is itself good to ~1e-12 at these tolerances
     assert np.max(np.abs(adaptive.transition_matrix - reference)) < 5e-12
@@ -260,13 +264,13 @@ def test_instability_onset_closed_form_and_no_onset():
 @pytest.mark.parametrize("call, exc, word", [
     (lambda: st.instability_onset(3, 0.0, 1.0), TypeError, "analyse"),
     (lambda: st.instability_onset(lambda p: 1.0, 0.0, 1.0), TypeError, "FloquetResult"),
-    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), 1.0), 1.0, 0.0), ValueError,
+    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), period=1.0), 1.0, 0.0), ValueError,
      "start"),
-    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), 1.0), 0.5, 1.0), ValueError,
+    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), period=1.0), 0.5, 1.0), ValueError,
      "stable at start"),
-    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), 1.0), -1.0, 1.0, step=0.0),
+    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), period=1.0), -1.0, 1.0, step=0.0),
      ValueError, "step"),
-    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), 1.0), -1.0, 1.0, xtol=0.0),
+    (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), period=1.0), -1.0, 1.0, xtol=0.0),
      ValueError, "xtol"),
     (lambda: flap_instability_onset(0.0), ValueError, "lock_number"),
     (lambda: flap_instability_onset(8.0, max_advance_ratio=3.5), ValueError, "max_advance_ratio"),
@@ -299,7 +303,7 @@ def test_round_off_floor_is_reported_not_hidden():
 
 
 def test_exponents_principal_branch_and_many_pieces():
-    r = st.floquet(lambda p: np.array([[-0.1, 1.0], [-1.0, -0.1]]), np.pi)   # multipliers e^(-0.1 pi) (-1, -1)
+    r = st.floquet(lambda p: np.array([[-0.1, 1.0], [-1.0, -0.1]]), period=np.pi)   # multipliers e^(-0.1 pi) (-1, -1)
     np.testing.assert_allclose(r.exponents, [-0.1 + 1j, -0.1 + 1j], atol=1e-12)   # +π/T, never −π/T
     r = st.floquet(PeriodicSystem(1.0, 0.1, 1.0), n_steps=400_000)               # 1.2e6 azimuths, in blocks
     # 4e5 products of exponentials: round-off ~ sqrt(K) eps to K eps, 1e-11 measured
@@ -315,8 +319,9 @@ def test_callback_errors_keep_their_meaning():
         raise Picky("x", "y")
 
     with pytest.raises(ValueError, match="psi = 0: x"):
-        st.floquet(raiser, 1.0)
-    assert st.floquet(lambda p: -1, 1.0).multipliers[0] == pytest.approx(np.exp(-1.0), rel=1e-12)  # a number is 1x1
+        st.floquet(raiser, period=1.0)
+    # a number is 1x1
+    assert st.floquet(lambda p: -1, period=1.0).multipliers[0] == pytest.approx(np.exp(-1.0), rel=1e-12)
 
 
 def test_stacked_exponential_against_scipy():
@@ -327,7 +332,7 @@ def test_stacked_exponential_against_scipy():
         reference = np.array([scipy.linalg.expm(m) for m in x])
         size = np.maximum(1.0, np.abs(reference).max(axis=(1, 2), keepdims=True))
         # Padé 13 with scaling is backward stable; the forward error grows with the squarings (~s·κ·eps)
-        assert np.max(np.abs(st._expm_stack(x) - reference) / size) < 1e-11, (n, scale)
+        assert np.max(np.abs(expm_stack(x) - reference) / size) < 1e-11, (n, scale)
 
 
 @pytest.mark.parametrize("call, exc, word", [
@@ -349,3 +354,12 @@ def test_vectorized_from_function_messages():
         nan_at.at(psi)                                      # the azimuth itself, not the range
     with pytest.raises(ValueError, match="first axis runs over the azimuths"):
         PeriodicSystem.from_function(lambda p: (np.eye(2), np.eye(2), np.eye(2), np.zeros(2)), vectorized=True)
+
+
+def test_period_and_n_harmonics_are_keyword_only():
+    # the system is positional; period (floquet) and n_harmonics (harmonic_balance) are named
+    from rotorlib.periodic import harmonic_balance
+    with pytest.raises(TypeError):
+        st.floquet(lambda psi: np.array([[-1.0]]), 1.0)
+    with pytest.raises(TypeError):
+        harmonic_balance(PeriodicSystem(1.0, 0.5, 1.0, 1.0), 3)

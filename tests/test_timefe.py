@@ -19,6 +19,8 @@ from rotorlib import timefe
 from rotorlib.flap import FlappingBlade
 from rotorlib.periodic import PeriodicSystem
 from rotorlib.results import TimeResponse
+from rotorlib.timefe.element import reference_element
+from rotorlib.timefe.solvers import element_error
 
 TWO_PI = 2 * np.pi
 FINE = np.linspace(0.0, TWO_PI, 2001)
@@ -488,7 +490,7 @@ def test_elements_too_long_for_the_motion_are_refused_or_warned():
     # the estimate follows the measured error table of q'' + q = 0 over 20 elements (timefe.RESOLUTION comment):
     # 17 nodes at h|s| = d: 5.1e-3 measured; 6 nodes at 0.5 d: 1.3e-2
     for n_nodes, ratio, measured in ((17, 1.0, 5.1e-3), (6, 0.5, 1.3e-2)):
-        estimate = 20 * timefe._element_error(ratio * (n_nodes - 1), timefe._element(n_nodes, "lobatto"))
+        estimate = 20 * element_error(ratio * (n_nodes - 1), reference_element(n_nodes, "lobatto"))
         assert measured / 2 < estimate < 2 * measured
     # the issue's case: q'' - q' + q = 0.5 grows like e^{ψ/2}; two elements of 50 returned the static 0.5 before
     with pytest.raises(ValueError, match="use at least 20 elements"):

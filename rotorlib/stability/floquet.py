@@ -251,8 +251,8 @@ def _adaptive_magnus(func, period, vectorised, n, a0):
         grow = 1.2 * (estimate / (MAGNUS_TOLERANCE * scale)) ** (1.0 / 6.0) if trusted else 2.0
         k = int(np.ceil(k * min(max(grow, 2.0), 8.0) / 8.0) * 8)
     raise ConvergenceError(f"the Magnus transition matrix did not settle within {MAX_STEPS} pieces (ρ(A(0)) = "
-                           f"{norm:.3g}, estimated error {estimate:.3g} against {MAGNUS_TOLERANCE:g}): A(psi) is too large or "
-                           "varies too fast for one period to be resolved")
+                           f"{norm:.3g}, estimated error {estimate:.3g} against {MAGNUS_TOLERANCE:g}): A(psi) is too "
+                           "large or varies too fast for one period to be resolved")
 
 
 def floquet(system, *, period=None, method="magnus", n_steps=None):

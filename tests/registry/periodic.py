@@ -29,7 +29,7 @@ ENTRIES.append(Entry(PeriodicSystem.from_function,
                           period=2 * np.pi, vectorized=False)))
 ENTRIES.append(Entry(harmonic_balance, dict(system=_system(), n_harmonics=4), counts=("n_harmonics",),
                      costly=dict(n_harmonics=(1, 100))))
-_HB = harmonic_balance(_system(), 3)
+_HB = harmonic_balance(_system(), n_harmonics=3)
 _HB_RECORD = ("mean", "cos", "sin", "period", "residual")
 ENTRIES.append(Entry(HarmonicResponse, dict.fromkeys(_HB_RECORD),
                      skip=dict.fromkeys(_HB_RECORD, "a record: stores computed values")))

@@ -45,7 +45,7 @@ def _locus():
 
 
 def _floquet():
-    return st.floquet(_mathieu, np.pi)
+    return st.floquet(_mathieu, period=np.pi)
 
 
 _PLOT = "a plotting Axes"
