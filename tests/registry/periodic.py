@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from rotorlib.periodic import Coefficients, HarmonicResponse, PeriodicSystem, harmonic_balance
+from rotorlib.periodic import Coefficients, HarmonicResponse, PeriodicSystem, as_system, harmonic_balance
 
 from . import Entry
 
@@ -34,3 +34,5 @@ _HB_RECORD = ("mean", "cos", "sin", "period", "residual")
 ENTRIES.append(Entry(HarmonicResponse, dict.fromkeys(_HB_RECORD),
                      skip=dict.fromkeys(_HB_RECORD, "a record: stores computed values")))
 ENTRIES.append(Entry(HarmonicResponse.__call__, dict(psi=np.linspace(0.0, 7.0, 5), derivative=1), call=_HB))
+ENTRIES.append(Entry(as_system, dict(value=_system(), name="system", alternative="a callable"),
+                     skip=dict(name="the argument's name, for the message", alternative="text for the message")))
