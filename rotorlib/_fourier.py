@@ -58,7 +58,7 @@ class FourierSeries:
         """int: N, the number of harmonics kept."""
         return self.cos.shape[1]
 
-    def values(self, psi, derivative):
+    def _values(self, psi, derivative):
         """The series (or its ``derivative``-th ψ-derivative, 0 to 2) at the flat points ``psi``: shape (n, m)."""
         columns = basis(psi, self.n_harmonics, 2 * np.pi / self.period)[derivative]
         return np.concatenate([self.mean[:, None], self.cos, self.sin], axis=1) @ columns.T
@@ -81,7 +81,7 @@ class FourierSeries:
         if psi.ndim > 1 or psi.size > 1_000_000:
             raise ValueError(f"psi must be a number or a 1-D array of at most 1000000 times, got shape {psi.shape}")
         derivative = _v.bounded_int(derivative, "derivative", 0, 2)
-        out = self.values(np.atleast_1d(psi), derivative)
+        out = self._values(np.atleast_1d(psi), derivative)
         out = out.reshape(out.shape[0], *psi.shape)
         return out[0] if out.shape[0] == 1 else out
 
@@ -114,7 +114,7 @@ def fourier_series(psi, mean, cos, sin, derivative=0):
         raise ValueError(f"derivative must be 0, 1 or 2 (an int), got {derivative!r}")
     series = FourierSeries(mean=np.array([mean]), cos=cos[None, :], sin=sin[None, :], period=2 * np.pi)
     with np.errstate(over="ignore", invalid="ignore"):  # refused below, by name
-        value = series.values(psi.ravel(), int(derivative))[0].reshape(psi.shape)
+        value = series._values(psi.ravel(), int(derivative))[0].reshape(psi.shape)
     if not np.all(np.isfinite(value)):
         raise ValueError("the series overflows the float range: its coefficients (mean, cos, sin) are too large")
     return value

@@ -47,7 +47,8 @@ class HarmonicResponse(FourierSeries):
     residual: float
 
     def __call__(self, psi, derivative=0):
-        """q(ψ), or its ``derivative``-th ψ-derivative (0, 1 or 2).
+        """q(ψ), or its ``derivative``-th ψ-derivative: :meth:`FourierSeries.__call__
+        <rotorlib._fourier.FourierSeries.__call__>`.
 
         Parameters
         ----------

@@ -35,4 +35,5 @@ ENTRIES.append(Entry(HarmonicResponse, dict.fromkeys(_HB_RECORD),
                      skip=dict.fromkeys(_HB_RECORD, "a record: stores computed values")))
 ENTRIES.append(Entry(HarmonicResponse.__call__, dict(psi=np.linspace(0.0, 7.0, 5), derivative=1), call=_HB))
 ENTRIES.append(Entry(as_system, dict(value=_system(), name="system", alternative="a callable"),
+                     aliases=dict(value=("system",)),
                      skip=dict(name="the argument's name, for the message", alternative="text for the message")))
