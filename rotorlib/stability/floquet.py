@@ -9,8 +9,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.integrate
 
+from .. import _quadrature, plotting
 from .. import _validation as _v
-from .. import plotting
 from ..exceptions import ConvergenceError
 from ..periodic import PERIODICITY_RTOL, PeriodicSystem, as_system
 from ._callback import call_matrix
@@ -151,8 +151,10 @@ def _commutator(x, y):
     return x @ y - y @ x
 
 
-#: Gauss-Legendre nodes on [0, 1] of the sixth-order Magnus step.
-_GAUSS3 = 0.5 + np.array([-1.0, 0.0, 1.0]) * np.sqrt(15.0) / 10.0
+def _gauss_times(first, count, h, n_points):
+    """The ``n_points`` Gauss-Legendre times of pieces first ... first + count - 1 of length h, point by point:
+    shape (n_points, count)."""
+    return _quadrature.over_elements((first + np.arange(count + 1)) * h, n_points)[0].T
 
 
 def _magnus_pieces(func, first, count, h, vectorised, n):
@@ -164,8 +166,7 @@ def _magnus_pieces(func, first, count, h, vectorised, n):
     :math:`C_2 = -\frac1{60}[\alpha_1, 2\alpha_3 + C_1]` and
     :math:`\Omega = \alpha_1 + \frac{\alpha_3}{12} + \frac1{240}[-20\alpha_1 - \alpha_3 + C_1, \alpha_2 + C_2]`.
     """
-    starts = (first + np.arange(count)) * h
-    a = _evaluate(func, (starts[None, :] + _GAUSS3[:, None] * h).ravel(), vectorised, n).reshape(3, count, n, n)
+    a = _evaluate(func, _gauss_times(first, count, h, 3).ravel(), vectorised, n).reshape(3, count, n, n)
     a1, a2, a3 = a
     alpha1 = h * a2
     alpha2 = (np.sqrt(15.0) * h / 3.0) * (a3 - a1)
@@ -178,9 +179,7 @@ def _magnus_pieces(func, first, count, h, vectorised, n):
 
 def _piecewise_pieces(func, first, count, h, vectorised, n):
     """exp(h Ā_k) of each piece, Ā_k the 2-point Gauss-Legendre average of A over it (the book's method)."""
-    mid = (first + np.arange(count) + 0.5) * h
-    offset = h / (2.0 * np.sqrt(3.0))
-    a = _evaluate(func, np.concatenate([mid - offset, mid + offset]), vectorised, n)
+    a = _evaluate(func, _gauss_times(first, count, h, 2).ravel(), vectorised, n)
     return expm_stack(h * 0.5 * (a[:count] + a[count:]))
 
 
