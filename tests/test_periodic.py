@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+import rotorlib as rl
 from rotorlib.periodic import PeriodicSystem
 
 RNG = np.random.default_rng(3)
@@ -152,3 +153,20 @@ def test_harmonic_balance_refuses_a_free_periodic_motion():
 
     with pytest.raises(ValueError, match="singular"):
         harmonic_balance(PeriodicSystem(1.0, 0.0, 4.0, lambda psi: np.cos(2 * psi)), n_harmonics=3)
+
+
+def test_one_refusal_of_a_non_system_everywhere():
+    # periodic.as_system is the one check: every consumer gives the same message, naming the argument
+    calls = [lambda: rl.periodic.harmonic_balance("x"), lambda: rl.timefe.periodic_response("x"),
+             lambda: rl.timefe.periodic_responses("x"),
+             lambda: rl.timefe.initial_value_response("x", q0=0.0, v0=0.0, t_end=1.0, n_elements=2),
+             lambda: rl.integrate.rk4_system("x", q0=0.0, v0=0.0, t_end=1.0, step=0.1)]
+    for call in calls:
+        with pytest.raises(TypeError, match=r"^system must be a rotorlib\.periodic\.PeriodicSystem, got "):
+            call()
+    with pytest.raises(TypeError, match=r"^system must be a rotorlib\.periodic\.PeriodicSystem or a callable psi"):
+        rl.stability.floquet("x", period=1.0)
+    system = PeriodicSystem(1.0, 0.1, 1.0)
+    assert rl.periodic.as_system(system) is system
+    assert rl.stability.state_matrix is rl.periodic.state_matrix
+    np.testing.assert_array_equal(system.state_matrix(0.3), rl.periodic.state_matrix(1.0, 0.1, 1.0))

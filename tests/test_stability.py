@@ -7,7 +7,7 @@ import scipy.special
 
 from rotorlib import stability as st
 from rotorlib.flap import FlappingBlade, flap_instability_onset, hover_flap_roots
-from rotorlib.periodic import PeriodicSystem
+from rotorlib.periodic import PeriodicSystem, harmonic_balance
 from rotorlib.stability._expm import expm_stack
 
 
@@ -358,7 +358,6 @@ def test_vectorized_from_function_messages():
 
 def test_period_and_n_harmonics_are_keyword_only():
     # the system is positional; period (floquet) and n_harmonics (harmonic_balance) are named
-    from rotorlib.periodic import harmonic_balance
     with pytest.raises(TypeError):
         st.floquet(lambda psi: np.array([[-1.0]]), 1.0)
     with pytest.raises(TypeError):

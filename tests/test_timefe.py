@@ -566,3 +566,13 @@ def test_periodic_responses_and_superpose_refuse_by_name():
         timefe.superpose(a, [(1.0, b)])
     with pytest.raises(TypeError, match=r"terms\[0\] must be a \(coefficient, TimeResponse\) pair"):
         timefe.superpose(a, [b])
+
+
+def test_periodic_responses_honour_the_node_placement():
+    # nodes="equispaced" reached the solve as given (it was once replaced by a (n_nodes, nodes) pair)
+    system = PeriodicSystem(1.0, 0.2, 4.0, lambda p: np.cos(p))
+    (equi,) = timefe.periodic_responses(system, n_elements=2, n_nodes=7, nodes="equispaced")
+    single = timefe.periodic_response(system, n_elements=2, n_nodes=7, nodes="equispaced")
+    assert equi.nodes == "equispaced"
+    np.testing.assert_allclose(equi.psi, single.psi, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(equi.displacement, single.displacement, rtol=0, atol=1e-13)
