@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validation as _v
-from ..results import fourier_series
+from .._fourier import fourier_series
 from .momentum import LinearInflow
 
 __all__ = ["BladeForcing", "SeparableTerm", "blade_forcing"]

@@ -25,9 +25,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .. import _validation as _v
-from ..results import LinearInflow
 from .blade_element import rotor_coefficients
-from .momentum import MAX_THRUST_COEFFICIENT, linear_inflow
+from .momentum import MAX_THRUST_COEFFICIENT, LinearInflow, linear_inflow
 
 __all__ = ["ConsistentInflow", "consistent_inflow"]
 

@@ -43,10 +43,10 @@ from scipy.integrate import solve_ivp
 
 from .. import _validation as _v
 from .. import plotting
+from .._fourier import fourier_series
 from ..aero import LinearInflow
 from ..exceptions import ConvergenceError
 from ..periodic import PeriodicSystem, harmonic_balance
-from ..results import fourier_series
 from ..stability import floquet, instability_onset
 
 __all__ = ["FlappingBlade", "PeriodicResponse", "flap_instability_onset", "hover_flap_roots"]
@@ -256,7 +256,7 @@ class FlappingBlade:
         """
         n_h = _v.bounded_int(n_harmonics, "n_harmonics", 1, 200, why="20 reach round-off")
         try:
-            out = harmonic_balance(self.system(), n_h)
+            out = harmonic_balance(self.system(), n_harmonics=n_h)
         except ValueError:
             raise ValueError("no unique periodic solution: without aerodynamics (lock_number = 0) the blade "
                              "has free periodic motions when flap_frequency is a whole number") from None
