@@ -117,7 +117,7 @@ def test_book_oscillator_solution_against_harmonic_balance_and_the_closed_form(n
     example = examples.book_oscillator(n_harmonics=n_harmonics)
     psi = np.linspace(0.0, 2 * np.pi, 97)
     # a second method: the library's harmonic balance of the same system
-    balance = rl.periodic.harmonic_balance(example.system, n_harmonics + 3)
+    balance = rl.periodic.harmonic_balance(example.system, n_harmonics=n_harmonics + 3)
     np.testing.assert_allclose(example.solution(psi), balance(psi), rtol=0, atol=1e-12)
     assert example.solution.residual < 1e-12 and example.n_harmonics == n_harmonics
     forcing = np.array([example.system.at(p).forcing[0] for p in psi[:5]])

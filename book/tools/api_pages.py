@@ -64,12 +64,14 @@ def _is_constant(obj):
 
 
 def _assigned_in(modules, attr, obj):
-    """The module whose source assigns ``attr`` (to this very object) at module level."""
-    pattern = re.compile(rf"^{re.escape(attr)}\s*(:[^=]*)?=", re.MULTILINE)
+    """The module whose source assigns ``attr`` (to this very object) at module level; None when none of
+    ``modules`` does (a constant re-exported from another package is documented on that package's page)."""
+    # ``NAME = ...``, ``NAME: type = ...`` or one target of ``A, NAME = ...``
+    pattern = re.compile(rf"^(\w+\s*,\s*)*{re.escape(attr)}\s*(,[^=\n]*)?(:[^=]*)?=", re.MULTILINE)
     for module in sorted(modules, key=lambda m: -m.__name__.count(".")):   # the deepest first
         if getattr(module, attr, None) is obj and pattern.search(inspect.getsource(module)):
             return module
-    raise LookupError(f"no module assigns {attr}")
+    return None
 
 
 def _autodata(module, attr, obj):
@@ -92,7 +94,7 @@ def module_page(name):
     extra, constants = [], []
     for attr in getattr(top, "__all__", ()):
         obj = getattr(top, attr)
-        if _is_constant(obj) and (where := _assigned_in(modules, attr, obj)) is not top:
+        if _is_constant(obj) and (where := _assigned_in(modules, attr, obj)) not in (top, None):
             constants.append(_autodata(where, attr, obj))
     seen = set(exported)
     for module in modules[1:]:
@@ -104,7 +106,7 @@ def module_page(name):
                 continue
             seen.add(id(obj))
             if _is_constant(obj):
-                if (where := _assigned_in(modules, attr, obj)) is not top:
+                if (where := _assigned_in(modules, attr, obj)) not in (top, None):
                     constants.append(_autodata(where, attr, obj))
             else:
                 kind = "autoclass" if inspect.isclass(obj) else "autofunction"

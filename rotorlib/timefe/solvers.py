@@ -32,7 +32,8 @@ RESOLUTION_LIMIT = 1.5
 #: A march (initial-value response) is refused when the error its elements make on the system's fastest free motion,
 #: accumulated over the elements, exceeds MARCH_REFUSE of that motion's size (order one), and warned about beyond
 #: MARCH_WARN. The per-element error is measured, not modelled: see :func:`element_error`.
-MARCH_REFUSE, MARCH_WARN = 0.5, 1e-3
+MARCH_REFUSE = 0.5
+MARCH_WARN = 1e-3
 #: A periodic problem whose homogeneous system has a Floquet multiplier within this distance of 1 has no unique
 #: periodic solution (resonance, or a free rigid mode): its response would be amplified ~1/|1 - Λ| > 1e8, far
 #: beyond what the discretization can vouch for. The multipliers (sixth-order Magnus, Φ to 1e-12) are computed
