@@ -173,7 +173,7 @@ BROKEN_IMAGES = """() => Array.from(document.images)
 
 
 # Pictures may be shown smaller than drawn only so far that their smallest text stays about 9 px tall on a
-# 1280-pixel screen: the frames' text is at least 9 pt (tests/test_plotting.py), 10 px at the scrubbers'
+# 1280-pixel screen: the frames' text is at least 9 pt (tests/plotting/test_plotting.py), 10 px at the scrubbers'
 # 80 dpi, so a scrubber must keep 90 % of its size; a figure's smallest text (a 12-pt style's "small",
 # 10 pt) is 14 px at 100 dpi, so a figure may shrink to 65 %.
 SHRUNK_PICTURES = """() => Array.from(document.querySelectorAll('.widget-html img, .cell_output img'))

@@ -33,7 +33,20 @@ def _quiet():
 
 def test_every_public_callable_has_an_entry():
     missing = sorted(set(registry.public_callables()) - {e.name for e in ENTRIES})
-    assert not missing, f"public callables without a registry entry (add them to tests/registry): {missing}"
+    assert not missing, f"public callables without a registry entry (add them to tests/<area>/entries.py): {missing}"
+
+
+def test_entries_are_found_on_disk_without_a_list(tmp_path):
+    """A new area is collected from its ``entries.py`` alone; one area per tests/ subdirectory."""
+    (tmp_path / "newarea").mkdir()
+    (tmp_path / "newarea" / "entries.py").write_text("from registry import Entry\n\n"
+                                                     "ENTRIES = [Entry(divmod, {}, call=lambda: divmod(7, 2))]\n")
+    (tmp_path / "notes").mkdir()
+    (tmp_path / "notes" / "readme.py").write_text("ENTRIES = 'not an entries file'\n")
+    found = registry.entries(tmp_path)
+    assert [e.name for e in found] == ["builtins.divmod"] and found[0].run() == (3, 1)
+    areas = {p.parent.name for p in registry.entry_files()}
+    assert {"timefe", "stability", "periodic", "rotor", "plotting", "widgets"} <= areas
 
 
 def test_every_entry_is_public_and_unique():

@@ -20,7 +20,7 @@ systems come from :mod:`rotorlib.examples`) and import them at module level.
 Adding an explorer: write ``name_explorer(fig, *, ...)`` in the module of its area (numpydoc, with the
 ranges it accepts), export it here, give each parameter name that is new to the sliders its symbol in
 :data:`LABELS` (the one vocabulary of the sliders, shared by all explorers), and add an entry to
-``tests/registry/widgets.py``; its API entry is written by ``book/tools/api_pages.py``.
+``tests/widgets/entries.py``; its API entry is written by ``book/tools/api_pages.py``.
 """
 
 from .aero import FLAP_EXPLORER_CONTROLS, flap_explorer, inflow_explorer

@@ -7,26 +7,29 @@ whose message names that argument, or a result whose every number is finite.
 A meta-test fails when a name in any ``__all__`` of rotorlib has no entry, so a
 new public function is covered from its first commit.
 
-One module per area (``vibration``, ``beams``, ``aero``, ``flap``, ``fem``,
-``results``, ``plotting``, ``widgets``, ...) defines ``ENTRIES``, a list of
-:class:`Entry`; this package collects them all. Run ``python tests/registry``
-(from the repository root) to print the mutation tally.
+The tests mirror the package: ``tests/<area>/`` holds the tests of ``rotorlib.<area>`` and its
+``entries.py``, which defines ``ENTRIES``, a list of :class:`Entry`. This package finds every
+``tests/*/entries.py`` on disk (no list to keep: a new area's entries are collected from its first commit).
+Run ``python tests/registry`` (from the repository root) to print the mutation tally.
 """
 
 import dataclasses
 import importlib
+import importlib.util
 import inspect
 import math
 import numbers
 import pkgutil
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-AREAS = ("vibration", "beams", "claims", "aero", "flap", "fem", "results", "plotting", "widgets", "periodic", "timefe",
-         "integrate", "stability", "rotor", "examples")
+#: The directory whose subdirectories hold the areas' ``entries.py``.
+TESTS = Path(__file__).resolve().parents[1]
 
 
 def qualified(obj):
@@ -83,18 +86,29 @@ class Entry:
         return func(**{**self.kwargs, **overrides})
 
 
-def entries():
-    """Every registered entry, from every area module that exists."""
-    out = []
-    for area in AREAS:
+def entry_files(root=TESTS):
+    """Every ``<area>/entries.py`` under ``root``, sorted by area."""
+    return sorted(root.glob("*/entries.py"))
+
+
+def load_entries(path):
+    """The ``ENTRIES`` of one ``entries.py`` (imported once, under the name ``entries_<area>``)."""
+    name = f"entries_{path.parent.name}"
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
         try:
-            module = importlib.import_module(f"{__name__}.{area}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"{__name__}.{area}":
-                raise
-            continue
-        out.extend(module.ENTRIES)
-    return out
+            spec.loader.exec_module(module)
+        except BaseException:
+            del sys.modules[name]
+            raise
+    return list(sys.modules[name].ENTRIES)
+
+
+def entries(root=TESTS):
+    """Every registered entry, from every area's ``entries.py``."""
+    return [entry for path in entry_files(root) for entry in load_entries(path)]
 
 
 def public_callables():

@@ -1,10 +1,9 @@
 """Registry entries: rotorlib.periodic (the periodic-coefficient system of chapters 3-5)."""
 
 import numpy as np
+from registry import Entry
 
 from rotorlib.periodic import Coefficients, HarmonicResponse, PeriodicSystem, as_system, harmonic_balance
-
-from . import Entry
 
 _M, _C, _K = np.diag([3.0, 4.0]), np.array([[1.0, 2.0], [3.0, 4.0]]), np.array([[5.0, 0.0], [0.0, 9.0]])
 _KW = dict(mass=_M, damping=lambda psi: _C * (1 + 0.1 * np.cos(psi)), stiffness=_K,

@@ -5,12 +5,11 @@ from functools import cache
 
 import numpy as np
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import aero, fem, plotting, timefe
 from rotorlib.periodic import PeriodicSystem
 from rotorlib.results import TimeResponse
-
-from . import Entry
 
 _RECORD = "a record: stores computed values"
 _FIG = Figure(figsize=(2.0, 1.5))

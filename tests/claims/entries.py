@@ -1,8 +1,8 @@
 """Registry entries: rotorlib.claims (the checks of the notebooks)."""
 
-from rotorlib import claims
+from registry import Entry
 
-from . import Entry
+from rotorlib import claims
 
 _RECORD = "a record: stores the values of a claim"
 

@@ -1,10 +1,9 @@
 """Registry entries: rotorlib.widgets (explorers draw one frame into a small figure; sliders over tiny frames)."""
 
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import widgets
-
-from . import Entry
 
 _FIG = Figure(figsize=(2.0, 1.5))
 

@@ -1,10 +1,9 @@
 """Registry entries: rotorlib.vibration (one and several degrees of freedom, the pendulum)."""
 
 import numpy as np
+from registry import Entry
 
 from rotorlib import vibration as vib
-
-from . import Entry
 
 _T = np.linspace(0.0, 2.0, 5)
 _M = np.diag([2.0, 1.0])

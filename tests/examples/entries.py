@@ -1,8 +1,8 @@
 """Registry entries: rotorlib.examples (the chapter-5 rotor and flight cases)."""
 
-from rotorlib import examples
+from registry import Entry
 
-from . import Entry
+from rotorlib import examples
 
 _ROTOR = dict(n_blades=4, lock_number=5.5, solidity=0.07, lift_slope=5.73, drag_coefficient=0.01, speed=6.9,
               root="clamped", hub_offset=0.0, flexural_stiffness=1.0, mass_per_length=1.0, name="test")

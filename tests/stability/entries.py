@@ -2,12 +2,11 @@
 
 import numpy as np
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import plotting
 from rotorlib import stability as st
 from rotorlib.results import EigenStability, FloquetResult, RootLocus, StabilityOnset
-
-from . import Entry
 
 _RECORD = "a record: stores computed values"
 _FIG = Figure(figsize=(2.0, 1.5))

@@ -2,13 +2,12 @@
 
 import numpy as np
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import beams, plotting, results
 from rotorlib import vibration as vib
 from rotorlib.aero import linear_inflow
 from rotorlib.fem import RotatingBeam
-
-from . import Entry
 
 _FIG = Figure(figsize=(2.0, 1.5))
 _AX = _FIG.add_subplot()

@@ -6,11 +6,10 @@ fourier_series.
 
 import numpy as np
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import flap, results
 from rotorlib import vibration as vib
-
-from . import Entry
 
 _RECORD = "a record: stores computed values"
 _FIG = Figure(figsize=(2.0, 1.5))

@@ -1,10 +1,9 @@
 """Registry entries: rotorlib.beams (analytical Euler-Bernoulli beams)."""
 
 import numpy as np
+from registry import Entry
 
 from rotorlib import beams
-
-from . import Entry
 
 ENTRIES = [
     Entry(beams.characteristic_roots, dict(boundary="clamped-free", n_modes=3), counts=("n_modes",)),

@@ -1,12 +1,11 @@
 """Registry entries: rotorlib.integrate (fixed-step RK4, book Section 3.9) and its result record."""
 
 import numpy as np
+from registry import Entry
 
 from rotorlib.integrate import rk4, rk4_system
 from rotorlib.periodic import PeriodicSystem
 from rotorlib.results import RK4Result
-
-from . import Entry
 
 _RECORD = "a record: stores computed values"
 

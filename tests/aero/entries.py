@@ -2,12 +2,11 @@
 
 import numpy as np
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import aero
 from rotorlib.aero import InflowSolution, LinearInflow
 from rotorlib.flap import PeriodicResponse
-
-from . import Entry
 
 _POLAR_FIG = Figure(figsize=(2.0, 2.0))
 _POLAR = _POLAR_FIG.add_subplot(projection="polar")

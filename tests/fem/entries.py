@@ -9,12 +9,11 @@ converted with ``.toarray()`` for the same reason.
 from functools import cache
 
 import numpy as np
+from registry import Entry
 
 from rotorlib import aero, fem
 from rotorlib.fem import basis
 from rotorlib.results import BeamModes, CampbellDiagram
-
-from . import Entry
 
 RECORD = "a record: stores computed values"
 

@@ -2,10 +2,9 @@
 
 import numpy as np
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import aero, flap
-
-from . import Entry
 
 _BLADE = dict(lock_number=8.0, flap_frequency=1.0, advance_ratio=0.3, collective=0.15, twist=-0.14, cyclic_cos=0.03,
               cyclic_sin=-0.09, inflow=0.02)

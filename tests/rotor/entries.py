@@ -2,11 +2,10 @@
 
 import numpy as np
 from matplotlib.figure import Figure
+from registry import Entry
 
 from rotorlib import plotting, rotor
 from rotorlib.examples import book_flight_cases, hingeless_rotor
-
-from . import Entry
 
 _ROTOR = hingeless_rotor()
 _FIG = Figure(figsize=(2.0, 1.5))
