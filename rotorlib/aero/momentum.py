@@ -17,13 +17,13 @@ Johnson, *Helicopter Theory* (1980), Sections 2.3, 4.1 and 4.2.
 Leishman, *Principles of Helicopter Aerodynamics* (2002), Sections 2.4-2.14 and 3.5.
 """
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from .. import _validation as _v
 from .. import plotting
+from ..exceptions import ConvergenceError
 
 __all__ = [
     "INFLOW_MODELS",
@@ -40,7 +40,8 @@ __all__ = [
 
 
 class ConvergenceWarning(RuntimeWarning):
-    """An iterative solver stopped before reaching its tolerance."""
+    """Kept so that code catching it still runs: no rotorlib solver issues it any more. A solver that stops
+    short of its tolerance raises :class:`rotorlib.exceptions.ConvergenceError` instead."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,7 +57,8 @@ class InflowSolution:
     iterations : int
         Newton steps taken.
     converged : bool
-        Whether ``|f(λ)|`` fell below the tolerance.
+        Whether ``|f(λ)|`` fell below the tolerance: always True, since the solver refuses otherwise (a
+        :class:`~rotorlib.exceptions.ConvergenceError`); kept so that a record says so itself.
     residual : float
         ``|f(λ)|`` at the returned value.
     history : ndarray, shape (iterations + 1,)
@@ -260,12 +262,17 @@ def forward_flight_inflow(thrust_coefficient, *, advance_ratio, disk_angle=0.0, 
     tol : float, optional
         Stop when :math:`|f(\lambda)| \le` ``tol``; in [1e-15, 1e-3].
     max_iter : int, optional
-        At most this many Newton steps; if the tolerance is not met the result
-        has ``converged=False`` and a :class:`ConvergenceWarning` is issued.
+        At most this many Newton steps, 1 to 1000.
 
     Returns
     -------
     InflowSolution
+
+    Raises
+    ------
+    ConvergenceError
+        When ``tol`` is not met in ``max_iter`` steps (the message gives the residual): no inflow is returned
+        that the iteration cannot vouch for.
 
     References
     ----------
@@ -297,12 +304,11 @@ def forward_flight_inflow(thrust_coefficient, *, advance_ratio, disk_angle=0.0, 
         lam = lam - f(lam) / slope
         n += 1
         history.append(abs(f(lam)))
-    converged = history[-1] <= tol
-    if not converged:
-        warnings.warn(f"forward_flight_inflow did not converge in {max_iter} iterations "
-                      f"(|f| = {history[-1]:.3g} > tol = {tol:g}) for C_T = {ct:g}, μ = {mu:g}, α = {alpha:g}",
-                      ConvergenceWarning, stacklevel=2)
-    return InflowSolution(inflow=float(lam), induced=float(lam - climb), iterations=n, converged=bool(converged),
+    if not history[-1] <= tol:
+        raise ConvergenceError(f"forward_flight_inflow did not converge in max_iter = {max_iter} iterations "
+                               f"(|f| = {history[-1]:.3g} > tol = {tol:g}) for C_T = {ct:g}, μ = {mu:g}, "
+                               f"α = {alpha:g}: raise max_iter or tol")
+    return InflowSolution(inflow=float(lam), induced=float(lam - climb), iterations=n, converged=True,
                           residual=float(history[-1]), history=np.array(history))
 
 

@@ -5,7 +5,6 @@ Secs. 2.4-2.14); linear blade element theory closed forms (Johnson 1980, Sec. 2.
 and 5.2, derived again in the chapter notebook); Brent's root finder.
 """
 
-import warnings
 
 import numpy as np
 import pytest
@@ -14,6 +13,7 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from rotorlib import aero
+from rotorlib.exceptions import ConvergenceError
 
 
 def glauert(lam, ct, mu, alpha):
@@ -67,12 +67,12 @@ def test_hover_limit_and_high_speed_limit():
     assert free == pytest.approx(0.3 * np.tan(0.1), rel=1e-15)
 
 
-def test_non_convergence_is_reported():
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        sol = aero.forward_flight_inflow(0.006, advance_ratio=0.1, disk_angle=0.02, max_iter=1)
-    assert not sol.converged and sol.iterations == 1
-    assert any(issubclass(w.category, aero.ConvergenceWarning) for w in caught)
+def test_non_convergence_is_refused():
+    """One Newton step cannot reach 1e-12 from momentum theory's hover start at μ = 0.1: no inflow returned
+    (before, a non-converged value came back under a warning)."""
+    with pytest.raises(ConvergenceError, match=r"did not converge in max_iter = 1 iterations \(\|f\| = "):
+        aero.forward_flight_inflow(0.006, advance_ratio=0.1, disk_angle=0.02, max_iter=1)
+    assert aero.forward_flight_inflow(0.006, advance_ratio=0.1, disk_angle=0.02, max_iter=8).converged
 
 
 def test_linear_inflow_models():
