@@ -122,7 +122,7 @@ class Rotor:
     @property
     def flap_frequency(self):
         """float: the first rotating flap frequency per rev, ω̄₁/λ (default elements)."""
-        return float(self.blade().frequencies(self.speed, 1)[0] / self.speed)
+        return float(self.blade().frequencies(speed=self.speed, n_modes=1)[0] / self.speed)
 
 
 @functools.lru_cache(maxsize=16)
@@ -135,7 +135,7 @@ def _speed_for_flap_frequency(per_rev, root="clamped"):
     beam = RotatingBeam.uniform(root=root)
 
     def excess(speed):
-        return beam.frequencies(speed, 1)[0] / speed - per_rev
+        return beam.frequencies(speed=speed, n_modes=1)[0] / speed - per_rev
 
     # ω̄₁/λ falls from infinity (λ → 0, the non-rotating 3.516) towards 1 (λ → ∞, the string limit)
     return float(brentq(excess, 1.0, 200.0, xtol=1e-13, rtol=4 * np.finfo(float).eps))

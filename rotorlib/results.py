@@ -301,46 +301,6 @@ class PeriodicResponse:
 
 
 @dataclass(frozen=True, eq=False)
-class BeamModes:
-    r"""Natural frequencies and mode shapes of a rotating beam at one speed.
-
-    Attributes
-    ----------
-    speed : float
-        λ = Ω sqrt(m0 L⁴/EI0).
-    frequencies : ndarray, shape (n_modes,)
-        ω̄ = ω sqrt(m0 L⁴/EI0), ascending.
-    per_rev : ndarray, shape (n_modes,)
-        ω/Ω = ω̄/λ (inf at λ = 0).
-    x : ndarray, shape (n_points,)
-        ξ = x/L where the shapes are given.
-    shapes : ndarray, shape (n_points, n_modes)
-        Mode shapes, unit maximum, positive tip deflection.
-    vectors : ndarray, shape (n_dof, n_modes)
-        The same modes as finite-element vectors (free degrees of freedom).
-    """
-
-    speed: float
-    frequencies: np.ndarray
-    per_rev: np.ndarray
-    x: np.ndarray
-    shapes: np.ndarray
-    vectors: np.ndarray
-
-    def plot(self, ax=None):
-        """Plot the mode shapes against x/L.
-
-        Parameters
-        ----------
-        ax : matplotlib Axes, optional
-            The Axes to draw on; a new figure's Axes when None.
-        """
-        from . import plotting
-
-        return plotting.beam_mode_shapes(self, ax=ax)
-
-
-@dataclass(frozen=True, eq=False)
 class CampbellDiagram:
     r"""Rotating frequencies against rotor speed, one column per tracked mode.
 
@@ -728,3 +688,9 @@ class StabilityOnset:
         if abs(top.imag) > 1e-6:
             return "complex pair"
         return "+1" if top.real > 0 else "-1"
+
+
+# Moved beside its solver (RotatingBeam.modes). At the end of the file, not in the import block, while
+# rotorlib.aero still imports LinearInflow from here: fem imports aero, so an import at the top would run
+# before LinearInflow is defined. Move it up once aero no longer imports from results.
+from .fem.modes import BeamModes  # noqa: E402

@@ -17,7 +17,7 @@ def test_stand_in_rotor_flies_at_1189_per_rev():
     first = frobenius_frequencies(speed=rotor.speed, n_modes=1, root="clamped")[0]
     assert abs(first / rotor.speed - examples.FLAP_FREQUENCY) < 1e-9
     # the book's 200 cubic elements give the same rotor to ~1e-6 (O(h^4) of 200 elements)
-    book = rotor.blade(n_elements=200, order=3).frequencies(rotor.speed, 1)[0] / rotor.speed
+    book = rotor.blade(n_elements=200, order=3).frequencies(speed=rotor.speed, n_modes=1)[0] / rotor.speed
     assert abs(book - examples.FLAP_FREQUENCY) < 1e-6
     with pytest.raises(dataclasses.FrozenInstanceError):
         rotor.speed = 7.0

@@ -97,7 +97,7 @@ def test_2000_cubic_elements_keep_their_accuracy(oracle):
 def test_high_order_meshes_hold_round_off(oracle):
     # 8 elements of order 30: eigh(K, M) gave 6e-11 here (its error scales with the highest mode);
     # the dense shift-invert form M v = μ (K + M) v gives round-off (measured 6e-16)
-    w = fem.RotatingBeam.uniform(n_elements=8, order=30).frequencies(12.0, 10)
+    w = fem.RotatingBeam.uniform(n_elements=8, order=30).frequencies(speed=12.0, n_modes=10)
     assert np.max(np.abs(w / oracle(12.0, n_modes=10) - 1)) < 1e-13
 
 
@@ -183,25 +183,25 @@ def test_matrices_symmetric_positive_definite():
 def test_rotation_stiffens(s1, s2):
     lo, hi = sorted((s1, s2))
     beam = fem.RotatingBeam.uniform(n_elements=3, order=8)
-    assert np.all(beam.modes(hi, 4).frequencies >= beam.modes(lo, 4).frequencies * (1 - 1e-12))
+    assert np.all(beam.modes(speed=hi, n_modes=4).frequencies >= beam.modes(speed=lo, n_modes=4).frequencies * (1 - 1e-12))
 
 
 def test_stations_and_callables_agree_and_converge():
     stations = np.linspace(0, 1, 6)
     ei, m = 1.0 - 0.5 * stations, 1.0 - 0.3 * stations
-    a = fem.RotatingBeam(ei, m, stations=stations, n_elements=5, order=9).modes(8.0, 4).frequencies
-    b = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, lambda x: 1.0 - 0.3 * x, n_elements=5, order=9).modes(8.0, 4)
+    a = fem.RotatingBeam(ei, m, stations=stations, n_elements=5, order=9).modes(speed=8.0, n_modes=4).frequencies
+    b = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, lambda x: 1.0 - 0.3 * x, n_elements=5, order=9).modes(speed=8.0, n_modes=4)
     assert a == pytest.approx(b.frequencies, rel=1e-12)
     finer = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, lambda x: 1.0 - 0.3 * x, n_elements=10, order=12)
-    assert a == pytest.approx(finer.modes(8.0, 4).frequencies, rel=1e-11)
+    assert a == pytest.approx(finer.modes(speed=8.0, n_modes=4).frequencies, rel=1e-11)
 
 
 def test_stations_on_a_fine_uniform_mesh_do_not_make_tiny_elements():
     stations = np.linspace(0.0, 1.0, 11)   # 0.1, 0.2, ... are not exactly on linspace(0, 1, 401)
     beam = fem.RotatingBeam(1.0 - 0.5 * stations, 1.0, stations=stations, n_elements=400, order=3)
     assert beam.n_elements == 400 and np.diff(beam.nodes).min() > 1e-3
-    ref = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, 1.0, n_elements=10, order=12).modes(6.0, 3).frequencies
-    assert beam.modes(6.0, 3).frequencies == pytest.approx(ref, rel=1e-9)
+    ref = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, 1.0, n_elements=10, order=12).modes(speed=6.0, n_modes=3).frequencies
+    assert beam.modes(speed=6.0, n_modes=3).frequencies == pytest.approx(ref, rel=1e-9)
 
 
 def test_mode_shapes_normalized_and_clamped():
@@ -213,7 +213,7 @@ def test_mode_shapes_normalized_and_clamped():
 def test_shape_values_slope_is_the_derivative_of_the_deflection():
     # a central difference of the deflection (an independent route) against the slope
     beam = fem.RotatingBeam.uniform(n_elements=3, order=6)
-    vectors = beam.modes(4.0, 2).vectors
+    vectors = beam.modes(speed=4.0, n_modes=2).vectors
     x, d = np.linspace(0.05, 0.95, 7), 1e-5
     slope = (beam.shape_values(vectors, x + d) - beam.shape_values(vectors, x - d)) / (2 * d)
     assert beam.shape_values(vectors, x, derivative=1) == pytest.approx(slope, rel=1e-7, abs=1e-8)
@@ -244,12 +244,12 @@ BAD = [
     (lambda: fem.uniform_beam_frequencies(speed=-1.0), ValueError, "speed must lie in [0, 1000]"),
     (lambda: fem.uniform_beam_frequencies(speed=np.nan), ValueError, "speed must be finite"),
     (lambda: fem.uniform_beam_frequencies(speed=[[1.0]]), ValueError, "speed must be a scalar or a 1-D array"),
-    (lambda: fem.RotatingBeam.uniform(n_elements=1, order=3).modes(1.0, 3), ValueError,
+    (lambda: fem.RotatingBeam.uniform(n_elements=1, order=3).modes(speed=1.0, n_modes=3), ValueError,
      "n_modes must be an integer in [1, 2] (this model has 2 degrees of freedom"),
-    (lambda: fem.RotatingBeam.uniform().modes(1.0, 10**6), ValueError, "n_modes must be an integer in [1, 40]"),
-    (lambda: fem.RotatingBeam.uniform().modes(1.0, 0), ValueError, "n_modes must be an integer"),
-    (lambda: fem.RotatingBeam.uniform().modes(1.0, 2, points=10**9), ValueError, "points must be an integer in"),
-    (lambda: fem.RotatingBeam.uniform().modes(1e4, 2), ValueError, "speed must lie in [0, 1000]"),
+    (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=10**6), ValueError, "n_modes must be an integer in [1, 40]"),
+    (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=0), ValueError, "n_modes must be an integer"),
+    (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=2, points=10**9), ValueError, "points must be an integer in"),
+    (lambda: fem.RotatingBeam.uniform().modes(speed=1e4, n_modes=2), ValueError, "speed must lie in [0, 1000]"),
     (lambda: fem.RotatingBeam.uniform().shape_values(np.ones(40), [0.5, 1.5]), ValueError, "x must lie in [0, 1]"),
     (lambda: fem.RotatingBeam.uniform().shape_values(np.ones(39), 0.5), ValueError, "vectors must have shape (40,)"),
     (lambda: fem.RotatingBeam.uniform().shape_values(np.ones(40), 0.5, derivative=4), ValueError,
@@ -312,7 +312,7 @@ def test_campbell_tracks_modes_through_a_crossing_where_sorting_would_swap_them(
     density = np.interp(x, stations, mass)
     inboard_frequency, tail_frequency = [], []
     for s in speeds:
-        modes = beam.modes(s, 6, points=2)
+        modes = beam.modes(speed=s, n_modes=6, points=2)
         energy = density[:, None] * beam.shape_values(modes.vectors, x) ** 2
         share = np.trapezoid(energy[x <= 0.4], x[x <= 0.4], axis=0) / np.trapezoid(energy, x, axis=0)
         inboard, tail = np.flatnonzero(share > 0.99), np.flatnonzero(share < 0.01)

@@ -76,7 +76,7 @@ def test_reduced_terms_are_integrals_of_the_mode_shapes():
     def radius(x):
         return hub + (1 - hub) * x
 
-    modes = beam.modes(lam, 3)
+    modes = beam.modes(speed=lam, n_modes=3)
     for psi in (0.3, 2.0):
         a, b, c, d = model.coefficients(psi)
         damping = sum(t.azimuthal(psi) * _span_integral(beam, lambda x, t=t: (1 - hub) * radius(x)[:, None, None]

@@ -26,7 +26,7 @@ def test_hinged_blade_one_mode_is_the_rigid_flap_equation():
 def test_stand_in_rotor_starts_at_its_rotating_frequencies():
     rotor = hingeless_rotor()
     result = rt.hover_stability(rotor, np.linspace(0.0, 20.0, 21), n_modes=3)
-    per_rev = rotor.blade().frequencies(rotor.speed, 3) / rotor.speed          # the modal problem, no air
+    per_rev = rotor.blade().frequencies(speed=rotor.speed, n_modes=3) / rotor.speed          # the modal problem, no air
     np.testing.assert_allclose(np.sort(result.roots[0].imag)[3:], per_rev, rtol=1e-10)
     assert abs(per_rev[0] - 1.189) < 1e-9
     assert np.all(result.roots[1:].real < 0)                                     # air damps every mode

@@ -20,7 +20,7 @@ from rotorlib.widgets import rotor as explorers
 @pytest.fixture(scope="module")
 def stand_in():
     rotor = rl.examples.hingeless_rotor()
-    modes = rotor.blade().modes(rotor.speed, 1, points=4001)
+    modes = rotor.blade().modes(speed=rotor.speed, n_modes=1, points=4001)
     x, phi = modes.x, modes.shapes[:, 0]
     weight = simpson(x * phi**2, x=x) / simpson(phi**2, x=x)          # I = ∫xφ²/∫φ², 3/4 for φ = x
     nu = float(rl.fem.frobenius_frequencies(speed=rotor.speed, n_modes=1, root="clamped")[0]) / rotor.speed

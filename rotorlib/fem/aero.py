@@ -33,15 +33,17 @@ system with periodic coefficients, the input of Chapters 3 and 4.
 Ganguli & Panchore (2016), Section 2.14, Eqs. (2.52)-(2.61).
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .. import _validation as _v
-from ..aero import BladeForcing
+from .. import aero
+from ..periodic import PeriodicSystem
 from .beam import RotatingBeam
 
-__all__ = ["AeroMatrices", "ReducedRotorModel", "aero_matrices", "aero_scale", "reduce"]
+__all__ = ["AeroMatrices", "ModalBasis", "ReducedRotorModel", "aero_matrices", "aero_scale", "modal_basis",
+           "reduce"]
 
 
 #: Largest Lock number accepted (as rotorlib.flap): real blades have 2-15.
@@ -54,7 +56,7 @@ MAX_SCALE = 1e8
 def _beam_and_forcing(beam, forcing):
     if not isinstance(beam, RotatingBeam):
         raise TypeError(f"beam must be a RotatingBeam, got {type(beam).__name__}")
-    if not isinstance(forcing, BladeForcing):
+    if not isinstance(forcing, aero.BladeForcing):
         raise TypeError(f"forcing must be a BladeForcing (from rotorlib.aero.blade_forcing), "
                         f"got {type(forcing).__name__}")
 
@@ -151,23 +153,29 @@ def aero_matrices(beam, forcing):
         On the free degrees of freedom.
     """
     _beam_and_forcing(beam, forcing)
+    out = {"1": [], "rate": [], "slope": []}
+    for term in forcing.terms:
+        out[term.multiplies].append((term, _term_matrix(beam, term.multiplies, term.power)))
+    return AeroMatrices(loads=out["1"], damping=out["rate"], stiffness=out["slope"])
+
+
+def _term_matrix(beam, multiplies, power):
+    r"""The finite-element form of one separable term :math:`r^p` (Eqs. (2.53)-(2.57)), on the free dofs.
+
+    The flap field's forcing projection, in one place: the load vector :math:`\int N^Tr^p\,d\xi` (``"1"``),
+    the damping :math:`(L/R)\int r^pN^TN\,d\xi` (``"rate"``) or the stiffness :math:`\int r^pN^TN'\,d\xi`
+    (``"slope"``).
+    """
     q = beam.quadrature
     hub = beam.hub_offset
     ratio = 1.0 - hub                                     # L/R
     radius = hub + ratio * q.points                       # r = x/R at the Gauss points, (E, Q)
-    out = {"1": [], "rate": [], "slope": []}
-    for term in forcing.terms:
-        weight = q.weights * radius**term.power
-        if term.multiplies == "1":
-            local = np.einsum("eq,eqa->ea", weight, q.values)
-            out["1"].append((term, beam.assemble_vector(local)))
-        elif term.multiplies == "rate":
-            local = ratio * np.einsum("eq,eqa,eqb->eab", weight, q.values, q.values)
-            out["rate"].append((term, beam.assemble_matrix(local).toarray()))
-        else:
-            local = np.einsum("eq,eqa,eqb->eab", weight, q.values, q.slopes)
-            out["slope"].append((term, beam.assemble_matrix(local).toarray()))
-    return AeroMatrices(loads=out["1"], damping=out["rate"], stiffness=out["slope"])
+    weight = q.weights * radius**power
+    if multiplies == "1":
+        return beam.assemble_vector(np.einsum("eq,eqa->ea", weight, q.values))
+    if multiplies == "rate":
+        return beam.assemble_matrix(ratio * np.einsum("eq,eqa,eqb->eab", weight, q.values, q.values)).toarray()
+    return beam.assemble_matrix(np.einsum("eq,eqa,eqb->eab", weight, q.values, q.slopes)).toarray()
 
 
 @dataclass(frozen=True, eq=False)
@@ -213,6 +221,24 @@ class ReducedRotorModel:
         d = self.scale * _combine_many(self._loads, psi, (n,))
         return np.broadcast_to(self.mass, (psi.size, n, n)), b, c, d
 
+    def modal_forcing(self, psi):
+        """The modal forcing D(ψ) = s ΦᵀQ(ψ) at many azimuths at once.
+
+        Parameters
+        ----------
+        psi : float or array_like, shape (m,)
+            Azimuths ψ (rad), finite.
+
+        Returns
+        -------
+        ndarray, shape (m, n_modes)
+            Row i is D(ψᵢ), in the units of the modal equation (a scalar ψ gives one row).
+        """
+        psi = np.atleast_1d(_v.as_float_array(psi, "psi"))
+        if psi.ndim != 1:
+            raise ValueError(f"psi must be a scalar or a 1-D array of azimuths, got shape {psi.shape}")
+        return self.scale * _combine_many(self._loads, psi, (self.mass.shape[0],))
+
     def system(self):
         """The modal blade equation as a :class:`~rotorlib.periodic.PeriodicSystem` (A, B(ψ), C(ψ), D(ψ); period 2π).
 
@@ -224,10 +250,107 @@ class ReducedRotorModel:
         -------
         PeriodicSystem
         """
-        from ..periodic import PeriodicSystem
-
         # all azimuths at once: one call per quadrature grid, not one per point
         return PeriodicSystem.from_function(self._coefficients, period=2 * np.pi, vectorized=True)
+
+
+@dataclass(frozen=True, eq=False)
+class ModalBasis:
+    r"""The rotating modes Φ of a beam at one speed, computed once and projected onto any forcing (Eq. (2.58)).
+
+    From :func:`modal_basis`. The structural modal matrices are formed once; each separable term's projection
+    :math:`\Phi^TX_p\Phi` (or :math:`\Phi^TQ_p`) is formed the first time a forcing needs it and kept, so
+    reducing many forcings of one blade (controls, unit inflows, advance ratios) costs one eigensolve.
+
+    Attributes
+    ----------
+    beam : RotatingBeam
+        The blade model.
+    speed : float
+        λ = Ω sqrt(mL⁴/EI).
+    modes : ndarray, shape (n_dof, n_modes)
+        Φ, the mode vectors (unit maximum deflection, positive tip).
+    mass : ndarray, shape (n_modes, n_modes)
+        A = λ² ΦᵀMΦ.
+    structural_stiffness : ndarray, shape (n_modes, n_modes)
+        ΦᵀK(λ)Φ.
+    """
+
+    beam: RotatingBeam
+    speed: float
+    modes: np.ndarray
+    mass: np.ndarray
+    structural_stiffness: np.ndarray
+    _projections: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def n_modes(self):
+        """int: modes kept."""
+        return self.modes.shape[1]
+
+    def _projected(self, multiplies, power):
+        key = (multiplies, power)
+        if key not in self._projections:
+            x = _term_matrix(self.beam, multiplies, power)
+            self._projections[key] = self.modes.T @ x if multiplies == "1" else self.modes.T @ x @ self.modes
+        return self._projections[key]
+
+    def reduce(self, forcing, *, scale):
+        """The modal blade equation of ``forcing`` on these modes (Eqs. (2.58)-(2.61)).
+
+        Parameters
+        ----------
+        forcing : BladeForcing
+            From :func:`rotorlib.aero.blade_forcing`.
+        scale : float
+            s (:func:`aero_scale` for a uniform blade), in [0, 1e8].
+
+        Returns
+        -------
+        ReducedRotorModel
+        """
+        _beam_and_forcing(self.beam, forcing)
+        scale = _v.bounded(scale, "scale", 0.0, MAX_SCALE, why="aero_scale never exceeds 5e7")
+        out = {"1": [], "rate": [], "slope": []}
+        for term in forcing.terms:
+            out[term.multiplies].append((term, self._projected(term.multiplies, term.power)))
+        return ReducedRotorModel(modes=self.modes, mass=self.mass, structural_stiffness=self.structural_stiffness,
+                                 scale=scale, _damping=out["rate"], _stiffness=out["slope"], _loads=out["1"])
+
+
+def modal_basis(beam, *, speed, n_modes):
+    """The first ``n_modes`` rotating modes of ``beam`` at speed λ, ready to reduce any forcing (one eigensolve).
+
+    Parameters
+    ----------
+    beam : RotatingBeam
+        The blade model.
+    speed : float
+        λ = Ω sqrt(mL⁴/EI), in [0, :data:`~rotorlib.fem.beam.MAX_SPEED`].
+    n_modes : int
+        Number of modes kept, at most the beam's degrees of freedom.
+
+    Returns
+    -------
+    ModalBasis
+
+    Examples
+    --------
+    >>> from rotorlib.aero import blade_forcing
+    >>> basis = modal_basis(RotatingBeam.uniform(), speed=6.0, n_modes=2)
+    >>> model = basis.reduce(blade_forcing(advance_ratio=0.3, collective=0.1, inflow=0.05), scale=10.0)
+    >>> model.modal_forcing([0.0, 1.0]).shape
+    (2, 2)
+    """
+    if not isinstance(beam, RotatingBeam):
+        raise TypeError(f"beam must be a RotatingBeam, got {type(beam).__name__}")
+    speed = _v.beam_speed(speed)
+    phi = beam.modes(speed=speed, n_modes=n_modes, points=2).vectors
+    mass = speed**2 * (phi.T @ (beam.mass_matrix() @ phi))
+    stiff = phi.T @ (beam.stiffness_matrix(speed=speed) @ phi)
+    for array in (phi, mass, stiff):     # shared by every model reduced on this basis
+        array.setflags(write=False)
+    return ModalBasis(beam=beam, speed=speed, modes=phi, mass=mass, structural_stiffness=stiff)
 
 
 def reduce(beam, forcing, *, speed, n_modes, scale):
@@ -255,15 +378,5 @@ def reduce(beam, forcing, *, speed, n_modes, scale):
     Ganguli & Panchore (2016), Section 2.14, Eqs. (2.58)-(2.61).
     """
     _beam_and_forcing(beam, forcing)
-    speed = _v.beam_speed(speed)
-    scale = _v.bounded(scale, "scale", 0.0, MAX_SCALE, why="aero_scale never exceeds 5e7")
-    phi = beam.modes(speed, n_modes, points=2).vectors
-    mats = aero_matrices(beam, forcing)
-    mass = speed**2 * (phi.T @ (beam.mass_matrix() @ phi))
-    stiff = phi.T @ (beam.stiffness_matrix(speed=speed) @ phi)
-    return ReducedRotorModel(
-        modes=phi, mass=mass, structural_stiffness=stiff, scale=scale,
-        _damping=[(t, phi.T @ m @ phi) for t, m in mats.damping],
-        _stiffness=[(t, phi.T @ m @ phi) for t, m in mats.stiffness],
-        _loads=[(t, phi.T @ v) for t, v in mats.loads],
-    )
+    _v.bounded(scale, "scale", 0.0, MAX_SCALE, why="aero_scale never exceeds 5e7")   # before the eigensolve
+    return modal_basis(beam, speed=speed, n_modes=n_modes).reduce(forcing, scale=scale)

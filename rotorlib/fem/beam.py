@@ -41,17 +41,15 @@ Ganguli & Panchore (2016), Sections 2.9-2.13, Eqs. (2.28)-(2.50).
 Hodges & Rutkowski (1981); Wright, Smith, Thresher & Wang (1982).
 """
 
-from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 from scipy import sparse
-from scipy.linalg import eigh
-from scipy.sparse.linalg import eigsh
 
 from .. import _validation as _v
-from ..results import BeamModes
-from . import basis
+from . import _assembly, _properties, basis
+from ._assembly import ElementQuadrature
+from .modes import DENSE_LIMIT, BeamModes, lowest_eigenvectors
 
 __all__ = ["MAX_ELEMENTS", "MAX_MODES", "MAX_SPEED", "ROOTS", "ElementQuadrature", "RotatingBeam",
            "uniform_beam_frequencies"]
@@ -68,68 +66,8 @@ _MAX_DOF = 40_000        # free degrees of freedom (10 000 elements of order 5, 
 MAX_MODES = 600
 #: Highest nondimensional speed λ = Ω√(m0L⁴/EI0) (see :data:`rotorlib._validation.MAX_BEAM_SPEED`).
 MAX_SPEED = _v.MAX_BEAM_SPEED
-_MAX_PROPERTY = 1e6      # EI/EI0 and m/m0: ratios to reference values, O(1) by construction
 _MAX_POINTS = 100_001    # sampling points of mode shapes
 _MAX_VALUES = 20_000_000  # entries of a shape_values result (160 MB)
-_DENSE_LIMIT = 600
-_G_POINTS = 24
-
-
-def _property(value, name, stations):
-    """A property as a vectorized function of xi; scalars, callables or values at stations."""
-    if callable(value):
-        def func(xi):
-            out = _v.callback_output(value, name, xi, shape=np.shape(xi))
-            if np.any(out <= 0) or np.any(out > _MAX_PROPERTY):
-                raise ValueError(f"{name} must return values in (0, {_MAX_PROPERTY:g}] (ratios to the reference "
-                                 f"value), got {_short_range(out)}")
-            return out
-        return func
-    if np.ndim(value) == 0:
-        v = _v.positive(_v.finite_scalar(value, name), name)
-    else:
-        v = _v.positive(_v.as_float_array(value, name), name)
-    if np.any(np.asarray(v) > _MAX_PROPERTY):
-        raise ValueError(f"{name} must be at most {_MAX_PROPERTY:g} (a ratio to the reference value: choose the "
-                         f"reference near the blade's own values), got {_short_range(v)}")
-    if np.ndim(v) == 0:
-        return lambda xi: np.full(np.shape(xi), v)
-    if stations is None:
-        raise ValueError(f"{name} is an array: give the stations (xi = x/L) where its values apply")
-    if v.shape != stations.shape:
-        raise ValueError(f"{name} has shape {v.shape} but stations has shape {stations.shape}")
-    return lambda xi: np.interp(xi, stations, v)
-
-
-def _short_range(values):
-    values = np.asarray(values, dtype=float)
-    return f"{values.min():.3g}..{values.max():.3g}" if values.size else "none"
-
-
-@dataclass(frozen=True, eq=False)
-class ElementQuadrature:
-    r"""Gauss points of every element and the shape functions there, in the global coordinate ξ.
-
-    With these an integral over the beam becomes a contraction:
-    :math:`\int_0^1 f(\xi)\,N_a(\xi)\,d\xi \approx \sum_{e,q} w_{eq}\,f(\xi_{eq})\,N_{eqa}`,
-    assembled with :meth:`RotatingBeam.assemble_vector` (or ``assemble_matrix``
-    for products of two shape functions).
-
-    Attributes
-    ----------
-    points : ndarray, shape (n_elements, n_points)
-        ξ at the Gauss points of each element.
-    weights : ndarray, shape (n_elements, n_points)
-        Gauss weights times the Jacobian dξ/dt.
-    values, slopes, curvatures : ndarray, shape (n_elements, n_points, order + 1)
-        The element's shape functions N and their ξ-derivatives N', N'' there.
-    """
-
-    points: np.ndarray
-    weights: np.ndarray
-    values: np.ndarray
-    slopes: np.ndarray
-    curvatures: np.ndarray
 
 
 class RotatingBeam:
@@ -167,16 +105,9 @@ class RotatingBeam:
         self.hub_offset = _v.hub_offset(hub_offset)
         self.order = DEFAULT_ORDER if order is None else basis.checked_order(order)
         n_el = DEFAULT_ELEMENTS if n_elements is None else _v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS)
-        if stations is not None:
-            stations = _v.as_float_array(stations, "stations")
-            if stations.ndim != 1 or stations.size < 2 or stations[0] != 0 or stations[-1] != 1 \
-                    or np.any(np.diff(stations) <= 0):
-                raise ValueError("stations must increase strictly from 0 to 1 (positions x/L)")
-            if stations.size > MAX_ELEMENTS + 1:
-                raise ValueError(f"stations become element boundaries: at most {MAX_ELEMENTS + 1}, "
-                                 f"got {stations.size}")
-        self._ei = _property(flexural_stiffness, "flexural_stiffness", stations)
-        self._m = _property(mass_per_length, "mass_per_length", stations)
+        stations = _properties.checked_stations(stations, MAX_ELEMENTS)
+        self._ei = _properties.as_function(flexural_stiffness, "flexural_stiffness", stations)
+        self._m = _properties.as_function(mass_per_length, "mass_per_length", stations)
         nodes = np.linspace(0.0, 1.0, n_el + 1)
         if stations is not None:
             # stations become element boundaries; merge nodes that coincide up to round-off
@@ -217,61 +148,22 @@ class RotatingBeam:
         return cls(1.0, 1.0, n_elements=n_elements, order=order, root=root, hub_offset=hub_offset)
 
     # -- assembly ---------------------------------------------------------------------------------
-    def _axial_per_speed2(self, xq):
-        r"""G/λ² = ∫_ξ^1 m(s)(ē + s) ds at points xq (shape (E, Q)), element by element."""
-        ebar = self.hub_offset / (1.0 - self.hub_offset)
-        tg, wg = np.polynomial.legendre.leggauss(_G_POINTS)
-        a, b = self.nodes[:-1], self.nodes[1:]
-
-        def integral(lo, hi):  # ∫_lo^hi m(s)(ē + s) ds, vectorized over the bounds
-            s = 0.5 * (hi - lo)[..., None] * (tg + 1.0) + lo[..., None]
-            return 0.5 * (hi - lo) * np.sum(wg * self._m(s) * (ebar + s), axis=-1)
-
-        whole = integral(a, b)
-        outboard = np.concatenate([np.cumsum(whole[::-1])[::-1][1:], [0.0]])  # elements after each one
-        return integral(xq, np.broadcast_to(b[:, None], xq.shape)) + outboard[:, None]
-
     def _assemble(self):
-        p = self.order
-        t, w, values, d1, d2 = basis.reference_basis(p, p + 4)
-        a, h = self.nodes[:-1], np.diff(self.nodes)
-        xq = a[:, None] + 0.5 * h[:, None] * (t + 1.0)                       # (E, Q)
-        scale = np.ones((self.n_elements, p + 1))
-        scale[:, [1, 3]] = 0.5 * h[:, None]                                   # slope dofs: dx/dt = h/2
-        jac = 0.5 * h[:, None] * w                                            # (E, Q)
-        n0 = values[None] * scale[:, None, :]                                 # (E, Q, A)
-        n1 = d1[None] * scale[:, None, :] * (2.0 / h)[:, None, None]
-        n2 = d2[None] * scale[:, None, :] * ((2.0 / h) ** 2)[:, None, None]
-        for array in (xq, jac, n0, n1, n2):
-            array.setflags(write=False)
-        self._quadrature = ElementQuadrature(points=xq, weights=jac, values=n0, slopes=n1, curvatures=n2)
-        self._at_points = {"m": self._m(xq), "ei": self._ei(xq), "g": self._axial_per_speed2(xq)}
-        q = self._at_points
-        self._elements = {
-            "mass": np.einsum("eq,eqa,eqb->eab", jac * q["m"], n0, n0),
-            "bending": np.einsum("eq,eqa,eqb->eab", jac * q["ei"], n2, n2),
-            "centrifugal": np.einsum("eq,eqa,eqb->eab", jac * q["g"], n1, n1),
-        }
-        n_nodes = self.n_elements + 1
-        bubbles = p - 3
-        dofs = np.empty((self.n_elements, p + 1), dtype=int)
-        e = np.arange(self.n_elements)
-        dofs[:, 0], dofs[:, 1], dofs[:, 2], dofs[:, 3] = 2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3
-        dofs[:, 4:] = 2 * n_nodes + e[:, None] * bubbles + np.arange(bubbles)
-        self._dofs = dofs
-        self.n_total = 2 * n_nodes + self.n_elements * bubbles
+        self._quadrature = _assembly.element_quadrature(self.nodes, self.order)
+        xq = self._quadrature.points
+        self._at_points = {"m": self._m(xq), "ei": self._ei(xq),
+                           "g": _properties.axial_per_speed2(self._m, self.nodes, self.hub_offset, xq)}
+        self._elements = _assembly.element_matrices(self._quadrature, self._at_points)
+        self._dofs, self.n_total = _assembly.dof_map(self.n_elements, self.order)
         fixed = [0, 1] if self.root == "clamped" else [0]
         self._free = np.setdiff1d(np.arange(self.n_total), fixed)
         self._global = {k: self._scatter(v) for k, v in self._elements.items()}
         # small models are solved densely: keep dense copies once
         self._dense = ({k: m.toarray() for k, m in self._global.items()}
-                       if self._free.size <= _DENSE_LIMIT else None)
+                       if self._free.size <= DENSE_LIMIT else None)
 
     def _scatter(self, element_matrices):
-        rows = np.repeat(self._dofs, self.order + 1, axis=1).ravel()
-        cols = np.tile(self._dofs, (1, self.order + 1)).ravel()
-        full = sparse.coo_matrix((element_matrices.ravel(), (rows, cols)), shape=(self.n_total,) * 2).tocsr()
-        return full[self._free][:, self._free]
+        return _assembly.scatter(element_matrices, self._dofs, self.n_total, self._free)
 
     def _full(self, vectors):
         """Free-dof vectors padded with the zero root dofs: shape (n_total, ...)."""
@@ -294,6 +186,50 @@ class RotatingBeam:
     def quadrature(self):
         """ElementQuadrature: Gauss points, weights and shape functions of every element (read-only arrays)."""
         return self._quadrature
+
+    # -- properties -------------------------------------------------------------------------------
+    def mass_per_length_at(self, x):
+        r"""The mass per length :math:`m(\xi)/m_0` at positions ξ = x/L along the beam.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Positions ξ, each in [0, 1] (0 at the root, 1 at the tip).
+
+        Returns
+        -------
+        ndarray, shape ``np.shape(x)``
+            The ratio to the reference value m₀ (dimensionless).
+        """
+        return self._m(np.asarray(_v.unit_interval(x, "x"), dtype=float))
+
+    def flexural_stiffness_at(self, x):
+        r"""The flexural stiffness :math:`EI(\xi)/EI_0` at positions ξ = x/L along the beam.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Positions ξ, each in [0, 1] (0 at the root, 1 at the tip).
+
+        Returns
+        -------
+        ndarray, shape ``np.shape(x)``
+            The ratio to the reference value EI₀ (dimensionless).
+        """
+        return self._ei(np.asarray(_v.unit_interval(x, "x"), dtype=float))
+
+    def flap_inertia(self):
+        r"""The blade's flap inertia about the rotor axis, :math:`J = I_b/(m_0R^3) = \int_e^R (m/m_0)(r/R)^2\,d(r/R)`.
+
+        With r/R = h + (1 − h)ξ (h the hub offset e/R), by 48-point Gauss quadrature in ξ; 1/3 for a uniform
+        blade without offset, :math:`(1 - h^3)/3` with one.
+
+        Returns
+        -------
+        float
+            J, dimensionless (I_b in units of m₀R³).
+        """
+        return _properties.flap_inertia(self._m, self.hub_offset)
 
     # -- matrices -------------------------------------------------------------------------------
     def mass_matrix(self):
@@ -340,7 +276,7 @@ class RotatingBeam:
         -------
         scipy.sparse.csr_matrix, shape (n_dof, n_dof)
         """
-        return self._global["bending"] + self.centrifugal_stiffness(speed=speed)
+        return _assembly.combine(self._global, "stiffness", _v.beam_speed(speed))
 
     def assemble_matrix(self, element_matrices):
         """Scatter one matrix per element into the global matrix on the free degrees of freedom.
@@ -384,32 +320,20 @@ class RotatingBeam:
 
     # -- modes ------------------------------------------------------------------------------------
     def _eigen(self, speed, n_modes):
-        if self.n_dof <= _DENSE_LIMIT:
-            # shift-invert in dense form, M v = μ (K + M) v with μ = 1/(λ + 1): the lowest modes are the
-            # largest μ, resolved relative to themselves; eigh(K, M) resolves them relative to the highest
-            # mode, and loses up to ~1e-5 on high-order meshes (8 elements of order 60, measured)
+        if self._dense is not None:
             d = self._dense
-            k = d["bending"] + speed**2 * d["centrifugal"]
-            n = self.n_dof
-            _, vecs = eigh(d["mass"], k + d["mass"], subset_by_index=[n - n_modes, n - 1])
+            vecs = lowest_eigenvectors(d["mass"], _assembly.combine(d, "stiffness", speed), n_modes, dense=True)
         else:
-            k, m = self.stiffness_matrix(speed=speed), self._global["mass"]
-            _, vecs = eigsh(k.tocsc(), k=n_modes, M=m.tocsc(), sigma=-1.0, which="LM")
+            vecs = lowest_eigenvectors(self._global["mass"], self.stiffness_matrix(speed=speed), n_modes,
+                                       dense=False)
         return self._rayleigh(vecs, speed), vecs
 
     def _rayleigh(self, vecs, speed):
         """Eigenvalues as Rayleigh quotients, energies summed from Gauss-point values."""
-        local = self._full(vecs)[self._dofs]                              # (E, A, n)
-        q, at = self._quadrature, self._at_points
-        w0 = np.einsum("eqa,ean->eqn", q.values, local)
-        w1 = np.einsum("eqa,ean->eqn", q.slopes, local)
-        w2 = np.einsum("eqa,ean->eqn", q.curvatures, local)
-        strain = np.einsum("eq,eqn->n", q.weights * at["ei"], w2**2) \
-            + speed**2 * np.einsum("eq,eqn->n", q.weights * at["g"], w1**2)
-        kinetic = np.einsum("eq,eqn->n", q.weights * at["m"], w0**2)
+        strain, kinetic = _assembly.energies(self._quadrature, self._at_points, self._full(vecs)[self._dofs], speed)
         return strain / kinetic
 
-    def frequencies(self, speed, n_modes=5):
+    def frequencies(self, *, speed, n_modes=5):
         r"""ω̄ of the first ``n_modes`` modes at speed λ, ascending (no mode shapes: faster).
 
         Parameters
@@ -430,7 +354,7 @@ class RotatingBeam:
         lam, _ = self._eigen(speed, n_modes)
         return np.sqrt(np.maximum(np.sort(lam), 0.0))
 
-    def modes(self, speed, n_modes=5, *, points=201):
+    def modes(self, *, speed, n_modes=5, points=201):
         r"""Natural frequencies and mode shapes at nondimensional speed λ.
 
         Parameters
@@ -550,7 +474,7 @@ def uniform_beam_frequencies(*, speed, n_modes=5, n_elements=None, root="clamped
     else:
         beam = _uniform_model(_v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS), 3, root, hub)
     n_modes = beam._checked_modes(n_modes)
-    out = np.array([beam.frequencies(float(s), n_modes) for s in np.atleast_1d(speeds)]).reshape(-1, n_modes)
+    out = np.array([beam.frequencies(speed=float(s), n_modes=n_modes) for s in np.atleast_1d(speeds)]).reshape(-1, n_modes)
     return out[0] if speeds.ndim == 0 else out
 
 

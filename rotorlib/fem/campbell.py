@@ -66,7 +66,7 @@ def campbell(beam, *, speeds, n_modes=5):
     correlation = np.ones((speeds.size, n_modes))
     previous = None
     for i, speed in enumerate(speeds):
-        modes = beam.modes(float(speed), n_calc, points=2)
+        modes = beam.modes(speed=float(speed), n_modes=n_calc, points=2)
         vecs = modes.vectors
         if previous is None:
             pick = np.arange(n_modes)

@@ -31,7 +31,7 @@ def _forcing():
 
 
 def _modes():
-    return _beam().modes(3.0, 2, points=5)
+    return _beam().modes(speed=3.0, n_modes=2, points=5)
 
 
 def _diagram():
@@ -69,9 +69,9 @@ ENTRIES = [
     Entry(fem.RotatingBeam,
           dict(flexural_stiffness=_ei, mass_per_length=np.array([1.0, 0.8, 0.6]), stations=_STATIONS,
                hub_offset=0.1, root="clamped", n_elements=2, order=5),
-          call=lambda **kw: fem.RotatingBeam(**kw).frequencies(3.0, 2), counts=("n_elements", "order")),
+          call=lambda **kw: fem.RotatingBeam(**kw).frequencies(speed=3.0, n_modes=2), counts=("n_elements", "order")),
     Entry(fem.RotatingBeam.uniform, dict(n_elements=2, order=4, root="hinged", hub_offset=0.05),
-          call=lambda **kw: fem.RotatingBeam.uniform(**kw).frequencies(3.0, 2), counts=("n_elements", "order")),
+          call=lambda **kw: fem.RotatingBeam.uniform(**kw).frequencies(speed=3.0, n_modes=2), counts=("n_elements", "order")),
     Entry(fem.RotatingBeam.mass_matrix, {}, call=lambda: _beam().mass_matrix().toarray()),
     Entry(fem.RotatingBeam.bending_stiffness, {}, call=lambda: _beam().bending_stiffness().toarray()),
     Entry(fem.RotatingBeam.centrifugal_stiffness, dict(speed=3.0),
