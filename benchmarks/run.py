@@ -304,16 +304,14 @@ def stability_sweep():
     n_modes = size(3, 1)
 
     def candidate():
-        return rl.rotor.forward_flight_stability(rotor, mus, n_modes=n_modes)
+        return rl.rotor.forward_flight_stability(rotor, advance_ratios=mus, n_modes=n_modes)
 
     def baseline():
-        from rotorlib.fem import reduce
-        from rotorlib.rotor import _aero_scale
-
         beam = rotor.blade()
-        scale = _aero_scale(beam, rotor)
-        return [rl.stability.floquet(reduce(beam, rl.aero.blade_forcing(advance_ratio=mu, inflow=0.0),
-                                            speed=rotor.speed, n_modes=n_modes, scale=scale).system().homogeneous(),
+        scale = rotor.aero_scale()
+        return [rl.stability.floquet(rl.fem.reduce(beam, rl.aero.blade_forcing(advance_ratio=mu, inflow=0.0),
+                                                   speed=rotor.speed, n_modes=n_modes,
+                                                   scale=scale).system().homogeneous(),
                                      method="dop853").multipliers for mu in mus]
 
     def check():
@@ -325,7 +323,7 @@ def stability_sweep():
     return candidate, baseline, check
 
 
-def _fixed_point_trim(rotor, mu, target, alpha_s, tol=1e-10, max_iter=400, relaxation=0.3):
+def _fixed_point_trim(rotor, mu, target, disk_angle, tol=1e-10, max_iter=400, relaxation=0.3):
     """Controls by a plain fixed point x <- x - ω G R(x), G the inverse diagonal of the first Jacobian: the naive
     iteration a trim code without Newton would use. With ω = 1 it diverges (spectral radius of I - GJ 1.78 at
     μ = 0.3: the cyclics act mostly on the *other* moment harmonic, the blade's 90° phase lag); ω = 0.3 gives
@@ -337,7 +335,7 @@ def _fixed_point_trim(rotor, mu, target, alpha_s, tol=1e-10, max_iter=400, relax
 
     def residual(x):
         case = rl.examples.FlightCase(advance_ratio=mu, collective=x[0], twist=np.radians(-8.0), cyclic_cos=x[1],
-                                      cyclic_sin=x[2], shaft_tilt=alpha_s)
+                                      cyclic_sin=x[2], disk_angle=disk_angle)
         r = rl.rotor.forward_flight_response(rotor, case, tol=1e-13)
         return np.array([r.thrust_coefficient - target, *moments(r)])
 
@@ -355,13 +353,13 @@ def _fixed_point_trim(rotor, mu, target, alpha_s, tol=1e-10, max_iter=400, relax
 @benchmark("trim at μ = 0.3 (Newton, finite-difference Jacobian) vs a naive fixed point on the controls "
            "(diagonal gain, relaxation 0.3; 1.0 diverges)", target_ratio=3.0)
 def trim_vs_fixed_point():
-    rotor, target, alpha_s = rl.examples.hingeless_rotor(), 0.0057, -0.068
+    rotor, target, alpha = rl.examples.hingeless_rotor(), 0.0057, 0.068
 
     def candidate():
-        return rl.rotor.trim(rotor, advance_ratio=0.3, thrust_coefficient=target, shaft_tilt=alpha_s)
+        return rl.rotor.trim(rotor, advance_ratio=0.3, thrust_coefficient=target, disk_angle=alpha)
 
     def baseline():
-        return _fixed_point_trim(rotor, 0.3, target, alpha_s, tol=size(1e-10, 1e-2))
+        return _fixed_point_trim(rotor, 0.3, target, alpha, tol=size(1e-10, 1e-2))
 
     def check():
         x, k = baseline()

@@ -11,127 +11,31 @@ r"""The rotor and flight cases of the book's Chapter 5, in one place.
 Swapping the dataset is a one-line change: every chapter-5 computation takes a :class:`Rotor`.
 
 The OCR lost the signs of §5.3; the cases keep the usual convention: negative twist and θ1s, and the printed
-shaft angle :math:`\alpha_s` as given (negative), a forward tilt (the rotor's disk angle of attack in
-:mod:`rotorlib.aero` is :math:`-\alpha_s`).
+shaft angle :math:`\alpha_s` (negative, a forward tilt) stored as the disk angle :math:`\alpha = -\alpha_s`
+of :mod:`rotorlib.aero` (positive forward; :attr:`FlightCase.shaft_tilt` reads back :math:`\alpha_s`).
+:class:`Rotor` and :class:`FlightCase` live in :mod:`rotorlib.rotor.model`; they are re-exported here.
 """
 
 import functools
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from . import _validation as _v
+from .fem import RotatingBeam
+from .rotor.model import MAX_BLADES, FlightCase, Rotor
 
 __all__ = ["FLAP_FREQUENCY", "FlightCase", "Rotor", "RotorDimensions", "bo105_dimensions", "book_flight_cases",
            "hingeless_rotor"]
 
 #: First rotating flap frequency of the stand-in rotor, per rev (book §5.4).
 FLAP_FREQUENCY = 1.189
-#: Most blades of a rotor.
-MAX_BLADES = 12
-
-
-@dataclass(frozen=True, kw_only=True)
-class Rotor:
-    r"""A rotor with elastic blades in flap, in the book's nondimensional form (all keyword arguments).
-
-    Parameters
-    ----------
-    n_blades : int
-        Number of blades, 1 to 12 (the blade response of Chapter 5 does not depend on it; the hub loads do).
-    lock_number : float
-        γ = ρacR⁴/I_b with I_b = ∫ m r² dr the blade's flap inertia about the rotor axis, in (0, 100].
-    solidity : float
-        σ = N c/(πR), in (0, 1).
-    lift_slope : float
-        a per rad, in (0, 2π·1.2].
-    drag_coefficient : float
-        Profile drag coefficient, in [0, 0.1] (a datum of the rotor: no flap equation here contains it).
-    speed : float
-        λ = Ω·sqrt(mL⁴/EI) with L = R − e the blade's length (R without hub offset), in [0.01, 1000].
-    root : {"clamped", "hinged"}
-        Root condition of the blade (hingeless: clamped).
-    hub_offset : float
-        e/R in [0, 1).
-    flexural_stiffness, mass_per_length : float or callable
-        EI/EI₀ and m/m₀ along the blade, as functions of ξ = (r − e)/(R − e) (x = r/R without hub offset),
-        as for :class:`rotorlib.fem.RotatingBeam` (1 for a uniform blade).
-    name : str
-        A label for tables and plots.
-    """
-
-    n_blades: int
-    lock_number: float
-    solidity: float
-    lift_slope: float
-    drag_coefficient: float
-    speed: float
-    root: str = "clamped"
-    hub_offset: float = 0.0
-    flexural_stiffness: object = 1.0
-    mass_per_length: object = 1.0
-    name: str = ""
-
-    def __post_init__(self):
-        checks = {
-            "n_blades": _v.bounded_int(self.n_blades, "n_blades", 1, MAX_BLADES),
-            "lock_number": _v.bounded(self.lock_number, "lock_number", 0.0, 100.0, why="real blades: 2-15"),
-            "solidity": _v.bounded(self.solidity, "solidity", 0.0, 1.0),
-            "lift_slope": _v.bounded(self.lift_slope, "lift_slope", 0.0, 1.2 * 2 * np.pi, why="per rad"),
-            "drag_coefficient": _v.bounded(self.drag_coefficient, "drag_coefficient", 0.0, 0.1),
-            "speed": _v.bounded(self.speed, "speed", 0.01, 1000.0, why="λ = Ω sqrt(mL⁴/EI), L = R - e"),
-            "hub_offset": _v.hub_offset(self.hub_offset),
-        }
-        for name in ("lock_number", "solidity", "lift_slope"):
-            if checks[name] == 0:
-                raise ValueError(f"{name} must be positive, got 0.0")
-        if checks["solidity"] == 1:
-            raise ValueError("solidity must be below 1 (blades would cover the disk), got 1.0")
-        for name, value in checks.items():
-            object.__setattr__(self, name, value)
-        if not isinstance(self.name, str):
-            raise TypeError(f"name must be a str, got {_v.describe(self.name)}")
-        for name in ("flexural_stiffness", "mass_per_length"):
-            value = getattr(self, name)
-            if not callable(value) and np.ndim(value) != 0:
-                raise TypeError(f"{name} must be a number or a callable of ξ (the position along the blade), got "
-                                f"{_v.describe(value)}")
-        if isinstance(self.root, str):
-            object.__setattr__(self, "root", str(self.root))
-        self.blade()   # validates root, flexural_stiffness and mass_per_length by building the blade once
-
-    def blade(self, *, n_elements=None, order=None):
-        """The blade as a :class:`rotorlib.fem.RotatingBeam` (the accurate default elements unless given).
-
-        Parameters
-        ----------
-        n_elements : int, optional
-            Elements (the book's Table 5.2 uses 200 cubic ones: ``n_elements=200, order=3``).
-        order : int, optional
-            Polynomial order of the elements, 3 (the book's) to 11 (the default).
-
-        Returns
-        -------
-        RotatingBeam
-        """
-        from .fem import RotatingBeam
-
-        return RotatingBeam(self.flexural_stiffness, self.mass_per_length, hub_offset=self.hub_offset,
-                            root=self.root, n_elements=n_elements, order=order)
-
-    @property
-    def flap_frequency(self):
-        """float: the first rotating flap frequency per rev, ω̄₁/λ (default elements)."""
-        return float(self.blade().frequencies(speed=self.speed, n_modes=1)[0] / self.speed)
 
 
 @functools.lru_cache(maxsize=16)
 def _speed_for_flap_frequency(per_rev, root="clamped"):
     """λ at which the uniform blade's first rotating frequency is ``per_rev`` per rev (Brent's method)."""
-    from scipy.optimize import brentq
-
-    from .fem import RotatingBeam
-
     beam = RotatingBeam.uniform(root=root)
 
     def excess(speed):
@@ -163,67 +67,6 @@ def hingeless_rotor():
                  name="four-bladed hingeless rotor (stand-in for Table 5.1)")
 
 
-@dataclass(frozen=True, kw_only=True)
-class FlightCase:
-    """Controls and attitude of one flight case, in rad (all keyword arguments).
-
-    Parameters
-    ----------
-    advance_ratio : float
-        μ in [0, 1].
-    collective : float
-        θ0 at 0.75R.
-    twist : float
-        θtw, linear over the blade (negative: nose down towards the tip).
-    cyclic_cos, cyclic_sin : float
-        θ1c and θ1s.
-    shaft_tilt : float
-        αs as the book prints it (negative: tilted forward; the disk angle of :mod:`rotorlib.aero` is −αs).
-    """
-
-    advance_ratio: float
-    collective: float
-    twist: float
-    cyclic_cos: float
-    cyclic_sin: float
-    shaft_tilt: float
-
-    def __post_init__(self):
-        object.__setattr__(self, "advance_ratio", _v.advance_ratio(self.advance_ratio) + 0.0)   # no -0.0
-        for name in ("collective", "twist", "cyclic_cos", "cyclic_sin", "shaft_tilt"):
-            object.__setattr__(self, name, _v.angle(getattr(self, name), name))
-
-    @classmethod
-    def from_degrees(cls, *, advance_ratio, collective, twist, cyclic_cos, cyclic_sin, shaft_tilt):
-        """The same case with its angles given in degrees.
-
-        Parameters
-        ----------
-        advance_ratio : float
-            μ in [0, 1].
-        collective, twist, cyclic_cos, cyclic_sin, shaft_tilt : float
-            θ0 (at 0.75R), θtw, θ1c, θ1s and αs in degrees, each of magnitude below 90.
-
-        Returns
-        -------
-        FlightCase
-
-        Examples
-        --------
-        >>> case = FlightCase.from_degrees(advance_ratio=0.3, collective=8.5, twist=-8.0, cyclic_cos=1.8,
-        ...                                cyclic_sin=-5.4, shaft_tilt=-3.9)
-        >>> round(case.collective, 6)
-        0.148353
-        """
-        angles = {name: _v.finite_scalar(value, name) for name, value in
-                  dict(collective=collective, twist=twist, cyclic_cos=cyclic_cos, cyclic_sin=cyclic_sin,
-                       shaft_tilt=shaft_tilt).items()}
-        for name, value in angles.items():
-            if not abs(value) < 90:
-                raise ValueError(f"{name} must be below 90 degrees in magnitude, got {value!r}")
-        return cls(advance_ratio=advance_ratio, **{k: float(np.radians(v)) for k, v in angles.items()})
-
-
 def book_flight_cases():
     r"""The three flight cases of the book's §5.3, from slow (μ = 0.15) to fast (μ = 0.35) flight.
 
@@ -244,9 +87,10 @@ def book_flight_cases():
     >>> [case.advance_ratio for case in book_flight_cases()]
     [0.15, 0.3, 0.35]
     """
+    # the book's αs (last column), stored as the disk angle α = -αs
     table = ((0.15, 6.75, 1.9, -2.4, -1.2), (0.30, 8.5, 1.8, -5.4, -3.9), (0.35, 9.3, 1.8, -6.8, -4.2))
     return tuple(FlightCase.from_degrees(advance_ratio=mu, collective=t0, twist=-8.0, cyclic_cos=t1c, cyclic_sin=t1s,
-                                         shaft_tilt=alpha) for mu, t0, t1c, t1s, alpha in table)
+                                         disk_angle=-alpha_s) for mu, t0, t1c, t1s, alpha_s in table)
 
 
 #: Sea-level air density of the International Standard Atmosphere, kg/m³.

@@ -39,11 +39,11 @@ def test_book_cases_in_radians():
     (lambda: examples.Rotor(**{**_kw(), "root": "free"}), "root"),
     (lambda: examples.Rotor(**{**_kw(), "mass_per_length": -1.0}), "mass_per_length"),
     (lambda: examples.FlightCase(advance_ratio=0.3, collective=8.5, twist=0, cyclic_cos=0, cyclic_sin=0,
-                                 shaft_tilt=0), "collective"),
+                                 disk_angle=0), "collective"),
     (lambda: examples.FlightCase.from_degrees(advance_ratio=0.3, collective=95, twist=0, cyclic_cos=0,
-                                              cyclic_sin=0, shaft_tilt=0), "collective"),
+                                              cyclic_sin=0, disk_angle=0), "collective"),
     (lambda: examples.FlightCase.from_degrees(advance_ratio=-0.1, collective=5, twist=0, cyclic_cos=0,
-                                              cyclic_sin=0, shaft_tilt=0), "advance_ratio"),
+                                              cyclic_sin=0, disk_angle=0), "advance_ratio"),
 ])
 def test_bad_input_named(call, word):
     with pytest.raises((ValueError, TypeError), match=word):

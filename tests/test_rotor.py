@@ -17,7 +17,7 @@ def test_hinged_blade_one_mode_is_the_rigid_flap_equation():
     hinged = Rotor(n_blades=4, lock_number=8.0, solidity=0.07, lift_slope=5.73, drag_coefficient=0.01, speed=8.0,
                    root="hinged")
     gammas = np.linspace(0.0, 20.0, 37)          # avoids γ = 16, the double root (error ~ sqrt(eps) there)
-    result = rt.hover_stability(hinged, gammas)
+    result = rt.hover_stability(hinged, lock_numbers=gammas)
     # reference: the closed-form roots of β'' + (γ/8)β' + β = 0 (Johnson 1980, Eq. 9.18 in hover)
     reference = np.array([hover_flap_roots(g) for g in gammas])
     assert _nearest_error(result.roots, reference) < 1e-10
@@ -25,7 +25,7 @@ def test_hinged_blade_one_mode_is_the_rigid_flap_equation():
 
 def test_stand_in_rotor_starts_at_its_rotating_frequencies():
     rotor = hingeless_rotor()
-    result = rt.hover_stability(rotor, np.linspace(0.0, 20.0, 21), n_modes=3)
+    result = rt.hover_stability(rotor, lock_numbers=np.linspace(0.0, 20.0, 21), n_modes=3)
     per_rev = rotor.blade().frequencies(speed=rotor.speed, n_modes=3) / rotor.speed          # the modal problem, no air
     np.testing.assert_allclose(np.sort(result.roots[0].imag)[3:], per_rev, rtol=1e-10)
     assert abs(per_rev[0] - 1.189) < 1e-9
@@ -36,10 +36,10 @@ def test_stand_in_rotor_starts_at_its_rotating_frequencies():
 
 
 @pytest.mark.parametrize("call, exc, word", [
-    (lambda: rt.hover_stability("rotor", [1.0]), TypeError, "rotor"),
-    (lambda: rt.hover_stability(hingeless_rotor(), [-1.0]), ValueError, "lock_numbers"),
-    (lambda: rt.hover_stability(hingeless_rotor(), []), ValueError, "lock_numbers"),
-    (lambda: rt.hover_stability(hingeless_rotor(), [1.0], n_modes=0), ValueError, "n_modes"),
+    (lambda: rt.hover_stability("rotor", lock_numbers=[1.0]), TypeError, "rotor"),
+    (lambda: rt.hover_stability(hingeless_rotor(), lock_numbers=[-1.0]), ValueError, "lock_numbers"),
+    (lambda: rt.hover_stability(hingeless_rotor(), lock_numbers=[]), ValueError, "lock_numbers"),
+    (lambda: rt.hover_stability(hingeless_rotor(), lock_numbers=[1.0], n_modes=0), ValueError, "n_modes"),
 ])
 def test_hover_stability_bad_input(call, exc, word):
     with pytest.raises(exc, match=word):
@@ -76,7 +76,7 @@ def test_hinged_one_mode_blade_is_the_chapter_1_flapping_blade(inflow, model):
         rigid = flight_condition(lock_number=hinged.lock_number, solidity=hinged.solidity,
                                  advance_ratio=case.advance_ratio, collective=case.collective - 0.75 * case.twist,
                                  twist=case.twist, cyclic_cos=case.cyclic_cos, cyclic_sin=case.cyclic_sin,
-                                 disk_angle=-case.shaft_tilt, lift_slope=hinged.lift_slope, model=model,
+                                 disk_angle=case.disk_angle, lift_slope=hinged.lift_slope, model=model,
                                  n_harmonics=20)
         # both loops stop at ~1e-12 in C_T; the time elements and 20 harmonics are good to 1e-12 in β
         assert abs(result.thrust_coefficient - rigid.thrust_coefficient) < 1e-10
@@ -100,9 +100,9 @@ def test_time_elements_agree_with_harmonic_balance_and_a_converged_march(case2):
 
 def test_default_time_elements_are_converged_and_the_books_element_is_close(case2):
     rotor = hingeless_rotor()
-    fine = rt.forward_flight_response(rotor, _CASES[1], time_elements=24)
+    fine = rt.forward_flight_response(rotor, _CASES[1], n_elements=24)
     assert np.max(np.abs(fine.evaluate(_FINE) - case2.evaluate(_FINE))) < 1e-11
-    book = rt.forward_flight_response(rotor, _CASES[1], time_elements=1, time_nodes=17, nodes="equispaced")
+    book = rt.forward_flight_response(rotor, _CASES[1], n_elements=1, n_nodes=17, nodes="equispaced")
     error = np.max(np.abs(book.evaluate(_FINE) - case2.evaluate(_FINE)))
     assert 1e-8 < error < 1e-4          # measured 2e-5: one element cannot follow the 1-4/rev content exactly
 
@@ -126,7 +126,7 @@ def test_thrust_and_inflow_are_consistent(case2):
     # momentum theory at the reported C_T returns the reported inflow (α = -αs), and a thrust integral on a
     # different grid (trapezoid in ψ, Gauss in r, from the final response) returns the reported C_T
     case, rotor = _CASES[1], hingeless_rotor()
-    lam = aero.forward_flight_inflow(case2.thrust_coefficient, advance_ratio=0.3, disk_angle=-case.shaft_tilt)
+    lam = aero.forward_flight_inflow(case2.thrust_coefficient, advance_ratio=0.3, disk_angle=case.disk_angle)
     assert abs(lam.inflow - case2.inflow) < 1e-12
     assert abs(_blade_thrust(case2, rotor, case) - case2.thrust_coefficient) < 1e-10 * case2.thrust_coefficient
     assert case2.iterations == case2.history.size and case2.history[-1] <= 1e-10
@@ -182,7 +182,7 @@ def test_harmonics_rebuild_the_tip_response(case2):
     (dict(inflow="drees"), ValueError, "inflow"),
     (dict(inflow="linear", linear_model="nope"), ValueError, "linear_model"),
     (dict(linear_model="pitt-peters"), ValueError, "linear_model"),      # forgotten inflow="linear"
-    (dict(time_nodes=2), ValueError, "time_nodes"),
+    (dict(n_nodes=2), ValueError, "n_nodes"),
     (dict(n_modes=41), ValueError, "n_modes"),
     (dict(max_iter=2), ValueError, "max_iter"),
     (dict(tol=0.0), ValueError, "tol"),
@@ -196,10 +196,10 @@ def test_forward_flight_refuses_what_it_cannot_fly():
     with pytest.raises(TypeError, match="case"):
         rt.forward_flight_response(hingeless_rotor(), dict(advance_ratio=0.3))
     with pytest.raises(ValueError, match="advance_ratio"):
-        FlightCase(advance_ratio=-0.1, collective=0.1, twist=0.0, cyclic_cos=0.0, cyclic_sin=0.0, shaft_tilt=0.0)
+        FlightCase(advance_ratio=-0.1, collective=0.1, twist=0.0, cyclic_cos=0.0, cyclic_sin=0.0, disk_angle=0.0)
     with pytest.raises(TypeError, match="cyclic_sin"):
-        FlightCase(advance_ratio=0.1, collective=0.1, twist=0.0, cyclic_cos=0.0, shaft_tilt=0.0)
-    down = FlightCase(advance_ratio=0.2, collective=-0.1, twist=0.0, cyclic_cos=0.0, cyclic_sin=0.0, shaft_tilt=0.0)
+        FlightCase(advance_ratio=0.1, collective=0.1, twist=0.0, cyclic_cos=0.0, disk_angle=0.0)
+    down = FlightCase(advance_ratio=0.2, collective=-0.1, twist=0.0, cyclic_cos=0.0, cyclic_sin=0.0, disk_angle=0.0)
     with pytest.raises(ValueError, match="no positive thrust"):
         rt.forward_flight_response(hingeless_rotor(), down)
 
@@ -211,7 +211,7 @@ def test_a_tapered_hinged_blade_keeps_the_rigid_hover_roots():
     tapered = Rotor(n_blades=4, lock_number=8.0, solidity=0.07, lift_slope=5.73, drag_coefficient=0.01, speed=8.0,
                     root="hinged", mass_per_length=lambda x: 2.0 - x)
     gammas = np.array([2.0, 6.0, 10.0])
-    result = rt.hover_stability(tapered, gammas)
+    result = rt.hover_stability(tapered, lock_numbers=gammas)
     reference = np.array([hover_flap_roots(g) for g in gammas])
     assert _nearest_error(result.roots, reference) < 1e-10
 
@@ -227,7 +227,7 @@ def test_hover_thrust_is_the_closed_form_of_the_three_quarter_radius_pitch():
     u = (-sa / 4 + np.sqrt((sa / 4) ** 2 + 4 * 2 * sa * theta / 6)) / 4
     for twist in (0.0, -0.14, 0.1):
         case = FlightCase(advance_ratio=0.0, collective=theta, twist=twist, cyclic_cos=0.0, cyclic_sin=0.0,
-                          shaft_tilt=0.0)
+                          disk_angle=0.0)
         result = rt.forward_flight_response(rotor, case, tol=1e-14)
         assert abs(result.thrust_coefficient - 2 * u**2) < 1e-12
 
@@ -235,7 +235,7 @@ def test_hover_thrust_is_the_closed_form_of_the_three_quarter_radius_pitch():
 @pytest.mark.parametrize("change, word", [
     (dict(advance_ratio=0.6), "reverse-flow"),
     (dict(collective=1.5, twist=-0.5), "pitch"),
-    (dict(shaft_tilt=1.5), "shaft_tilt"),
+    (dict(disk_angle=-1.5), "disk_angle"),
     (dict(advance_ratio=0.5, collective=0.2, twist=0.0, cyclic_sin=0.9), "small-angle"),
 ])
 def test_cases_outside_the_equation_are_refused_by_name(change, word):
@@ -247,12 +247,12 @@ def test_cases_outside_the_equation_are_refused_by_name(change, word):
 def test_a_coarse_time_mesh_warns_or_is_refused_by_its_error_indicator():
     # one 6-node element, case 1: 1.9e-2 error in the tip response (against 24 elements), indicator 13 % of the
     # tip deflection: degraded, warned about
-    with pytest.warns(ResolutionWarning, match="time_elements"):
-        coarse = rt.forward_flight_response(hingeless_rotor(), _CASES[0], time_elements=1, time_nodes=6)
+    with pytest.warns(ResolutionWarning, match="n_elements"):
+        coarse = rt.forward_flight_response(hingeless_rotor(), _CASES[0], n_elements=1, n_nodes=6)
     assert coarse.time_error > 0.005              # absolute |v - dq/dψ|: 13 % of a 0.064 tip deflection
     # one 5-node element, case 3: 64 % error, indicator 92 % of the deflection: refused, naming the settings
-    with pytest.raises(ValueError, match=r"cannot follow this response.*time_elements or time_nodes"):
-        rt.forward_flight_response(hingeless_rotor(), _CASES[2], time_elements=1, time_nodes=5)
+    with pytest.raises(ValueError, match=r"cannot follow this response.*n_elements or n_nodes"):
+        rt.forward_flight_response(hingeless_rotor(), _CASES[2], n_elements=1, n_nodes=5)
     fine = rt.forward_flight_response(hingeless_rotor(), _CASES[1])
     assert fine.time_error < 1e-9                 # measured 3e-11, for a true error of 2e-13
 
@@ -283,8 +283,8 @@ from rotorlib.flap import flap_instability_onset  # noqa: E402
 def test_forward_flight_exponents_start_at_the_hover_eigenvalues():
     # issue target: at μ = 0 the Floquet exponents equal the constant-coefficient hover eigenvalues to 1e-10
     rotor = hingeless_rotor()
-    result = rt.forward_flight_stability(rotor, [0.0, 0.1, 0.2], n_modes=3)
-    hover = rt.hover_stability(rotor, [rotor.lock_number], n_modes=3).roots[0]
+    result = rt.forward_flight_stability(rotor, advance_ratios=[0.0, 0.1, 0.2], n_modes=3)
+    hover = rt.hover_stability(rotor, lock_numbers=[rotor.lock_number], n_modes=3).roots[0]
     assert _nearest_error([result.exponents[0]], [hover]) < 1e-10
     assert result.onset is None and result.exponents.shape == (3, 6)
 
@@ -293,7 +293,7 @@ def test_hinged_one_mode_onset_is_the_rigid_blade_onset():
     # the rigid flapping blade of Chapter 4 (closed-form coefficients, its own onset search) against the hinged
     # elastic blade's first mode (finite elements, modal reduction): the same equation, the same onset
     hinged = dataclasses.replace(hingeless_rotor(), root="hinged", lock_number=8.0)
-    result = rt.forward_flight_stability(hinged, np.linspace(0.0, 1.6, 17), n_modes=1)
+    result = rt.forward_flight_stability(hinged, advance_ratios=np.linspace(0.0, 1.6, 17), n_modes=1)
     rigid = flap_instability_onset(8.0, flap_frequency=1.0, max_advance_ratio=1.6)
     assert abs(result.onset_advance_ratio - rigid.parameter) < 1e-8 and result.onset.kind == rigid.kind
 
@@ -302,13 +302,12 @@ def test_damping_rates_obey_liouville():
     # det Φ = exp ∫ tr A dψ: the real parts of all exponents add up to the azimuth average of tr(-A⁻¹B)
     rotor = hingeless_rotor()
     mus = np.array([0.0, 0.4, 0.8])
-    result = rt.forward_flight_stability(rotor, mus, n_modes=2)
+    result = rt.forward_flight_stability(rotor, advance_ratios=mus, n_modes=2)
     forcing = [aero.blade_forcing(advance_ratio=mu, inflow=0.0) for mu in mus]
     from rotorlib.fem import reduce
-    from rotorlib.rotor import _aero_scale
 
     for mu, f, s in zip(mus, forcing, result.exponents, strict=True):
-        m = reduce(rotor.blade(), f, speed=rotor.speed, n_modes=2, scale=_aero_scale(rotor.blade(), rotor))
+        m = reduce(rotor.blade(), f, speed=rotor.speed, n_modes=2, scale=rotor.aero_scale())
         psi = 2 * np.pi * np.arange(64) / 64
         mass, damping, _, _ = m.system().at(psi)
         trace = -np.mean(np.trace(np.linalg.solve(mass, damping), axis1=1, axis2=2))
@@ -318,15 +317,15 @@ def test_damping_rates_obey_liouville():
 def test_forward_flight_stability_bad_input():
     rotor = hingeless_rotor()
     with pytest.raises(ValueError, match="advance_ratios"):
-        rt.forward_flight_stability(rotor, [0.3, 0.1])
+        rt.forward_flight_stability(rotor, advance_ratios=[0.3, 0.1])
     with pytest.raises(ValueError, match="advance_ratios"):
-        rt.forward_flight_stability(rotor, [0.1])
+        rt.forward_flight_stability(rotor, advance_ratios=[0.1])
     with pytest.raises(ValueError, match="advance_ratios"):
-        rt.forward_flight_stability(rotor, [0.0, 3.5])
+        rt.forward_flight_stability(rotor, advance_ratios=[0.0, 3.5])
     with pytest.raises(ValueError, match="n_modes"):
-        rt.forward_flight_stability(rotor, [0.0, 0.1], n_modes=0)
+        rt.forward_flight_stability(rotor, advance_ratios=[0.0, 0.1], n_modes=0)
     with pytest.raises(ValueError, match="unstable at the first"):
-        rt.forward_flight_stability(rotor, [2.0, 2.1], n_modes=1)
+        rt.forward_flight_stability(rotor, advance_ratios=[2.0, 2.1], n_modes=1)
 
 
 # ---- beyond the book: root and hub loads --------------------------------------------------------------------
@@ -389,14 +388,14 @@ def test_hinged_trim_is_the_classical_first_harmonic_trim(mu, alpha_s, allowed_d
     # the classical theory drops the 2/rev and higher flapping, whose coupling grows like μ³-μ⁴: measured
     # 0.006° at μ = 0.15 and 0.07° at μ = 0.35 (on θ1c)
     hinged = dataclasses.replace(hingeless_rotor(), root="hinged")
-    result = rt.trim(hinged, advance_ratio=mu, thrust_coefficient=0.0057, shaft_tilt=alpha_s, n_modes=1)
+    result = rt.trim(hinged, advance_ratio=mu, thrust_coefficient=0.0057, disk_angle=-alpha_s, n_modes=1)
     classical = _classical_zero_flapping_trim(hinged, mu, 0.0057, alpha_s, np.radians(-8.0))
     assert np.max(np.abs(np.degrees(np.array(result.controls) - classical))) < allowed_deg
 
 
 def test_trim_zeroes_the_hub_moments_and_reaches_the_thrust():
     rotor = hingeless_rotor()
-    result = rt.trim(rotor, advance_ratio=0.3, thrust_coefficient=0.0057, shaft_tilt=_CASES[1].shaft_tilt)
+    result = rt.trim(rotor, advance_ratio=0.3, thrust_coefficient=0.0057, disk_angle=_CASES[1].disk_angle)
     assert np.max(np.abs(result.residual)) < 1e-10 and result.iterations <= 4
     hub = rt.hub_loads(result.response)                        # the hub moments by their own path: the blade sum
     assert abs(hub.harmonics[0, 1]) < 1e-10 and abs(hub.harmonics[0, 2]) < 1e-10
@@ -413,11 +412,11 @@ def test_trim_zeroes_the_hub_moments_and_reaches_the_thrust():
     (dict(max_iter=1, tol=1e-11), "could not reach"),
     (dict(tol=1e-13), "tol"),
     (dict(thrust_coefficient=1e-7), "thrust_coefficient"),
-    (dict(shaft_tilt=-1.5), "shaft_tilt"),
+    (dict(disk_angle=1.5), "disk_angle"),
     (dict(thrust_coefficient=0.05), "could not reach"),          # C_T/σ = 0.7: beyond the small-angle loads
 ])
 def test_trim_bad_input_and_unreachable_targets(kwargs, word):
-    args = dict(advance_ratio=0.3, thrust_coefficient=0.0057, shaft_tilt=-0.068) | kwargs
+    args = dict(advance_ratio=0.3, thrust_coefficient=0.0057, disk_angle=0.068) | kwargs
     with pytest.raises(ValueError, match=word):
         rt.trim(hingeless_rotor(), **args)
 
@@ -425,7 +424,7 @@ def test_trim_bad_input_and_unreachable_targets(kwargs, word):
 def test_trim_with_a_hub_offset_zeroes_the_moment_about_the_hub_centre():
     # the shear acts at the offset: the hub moment is Σ (M + eS) sin/cos ψ_k, not the root moment alone
     offset = dataclasses.replace(hingeless_rotor(), hub_offset=0.2)
-    result = rt.trim(offset, advance_ratio=0.3, thrust_coefficient=0.0057, shaft_tilt=-0.068)
+    result = rt.trim(offset, advance_ratio=0.3, thrust_coefficient=0.0057, disk_angle=0.068)
     loads, hub = rt.root_loads(result.response), rt.hub_loads(result.response)
     assert abs(hub.harmonics[0, 1]) < 1e-12 and abs(hub.harmonics[0, 2]) < 1e-12
     assert abs(loads.harmonics[1, 1]) > 1e-5              # the root moment alone is not zero at this trim
@@ -436,11 +435,12 @@ def test_trim_with_a_hub_offset_zeroes_the_moment_about_the_hub_centre():
 def test_stability_refuses_what_it_cannot_resolve():
     rotor = hingeless_rotor()
     with pytest.raises(ValueError, match="too coarse"):
-        rt.forward_flight_stability(rotor, np.linspace(0.0, 3.0, 7), n_modes=3)
+        rt.forward_flight_stability(rotor, advance_ratios=np.linspace(0.0, 3.0, 7), n_modes=3)
     with pytest.raises(ValueError, match="round-off"):
-        rt.forward_flight_stability(dataclasses.replace(rotor, lock_number=60.0), [0.0, 0.01], n_modes=1)
+        rt.forward_flight_stability(dataclasses.replace(rotor, lock_number=60.0), advance_ratios=[0.0, 0.01],
+                                    n_modes=1)
     with pytest.raises(ValueError, match="n_modes"):
-        rt.forward_flight_stability(rotor, [0.0, 0.01], n_modes=9)
+        rt.forward_flight_stability(rotor, advance_ratios=[0.0, 0.01], n_modes=9)
 
 
 def test_loads_are_read_by_name(case2):
@@ -448,3 +448,46 @@ def test_loads_are_read_by_name(case2):
     np.testing.assert_array_equal(hub["vertical_force"], hub.values[:, 0])
     with pytest.raises(ValueError, match="name"):
         hub[3]
+
+
+# ---- one eigensolve per rotor ----------------------------------------------------------------------------------
+def _counting_modes(monkeypatch):
+    """Count the blade eigensolves: every modal basis comes from RotatingBeam.modes."""
+    from rotorlib.fem import RotatingBeam
+
+    calls = []
+    solve = RotatingBeam.modes
+
+    def counted(self, **kwargs):
+        calls.append(kwargs)
+        return solve(self, **kwargs)
+
+    monkeypatch.setattr(RotatingBeam, "modes", counted)
+    return calls
+
+
+@pytest.mark.parametrize("inflow", ["uniform", "linear"])
+def test_a_forward_flight_response_solves_the_blade_modes_once(monkeypatch, inflow):
+    # before the modal basis was shared: 3 eigensolves (uniform) and 5 (linear), one per reduced forcing
+    calls = _counting_modes(monkeypatch)
+    rotor = dataclasses.replace(hingeless_rotor(), name=f"eigensolve count, {inflow}")   # a rotor not seen before
+    rt.forward_flight_response(rotor, _CASES[1], inflow=inflow)
+    assert len(calls) == 1
+
+
+def test_a_trim_solves_the_blade_modes_once(monkeypatch):
+    # before: 27 eigensolves (and 19 blade assemblies) for modes that never change
+    calls = _counting_modes(monkeypatch)
+    rotor = dataclasses.replace(hingeless_rotor(), name="eigensolve count, trim")
+    rt.trim(rotor, advance_ratio=0.3, thrust_coefficient=0.0057, disk_angle=_CASES[1].disk_angle)
+    assert len(calls) == 1
+
+
+def test_the_disk_angle_is_the_books_shaft_angle_reversed():
+    for case in _CASES:
+        assert case.shaft_tilt == -case.disk_angle and case.disk_angle > 0      # the book's cases tilt forward
+    case = FlightCase.from_degrees(advance_ratio=0.3, collective=8.5, twist=-8.0, cyclic_cos=1.8, cyclic_sin=-5.4,
+                                   disk_angle=3.9)
+    assert case.disk_angle == _CASES[1].disk_angle == np.radians(3.9)
+    with pytest.raises(AttributeError):
+        case.shaft_tilt = 0.1

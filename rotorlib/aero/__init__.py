@@ -6,6 +6,8 @@
   thrust and power by integration over the disk, blade element momentum theory;
 - :mod:`~rotorlib.aero.forcing`: the flap forcing of an elastic blade as a sum
   of separable spanwise x azimuthal terms (Section 1.15);
+- :mod:`~rotorlib.aero.thrust`: the thrust–inflow balance, one solver for the
+  rigid disk and the elastic rotor;
 - :mod:`~rotorlib.aero.operating`: operating points whose thrust and inflow
   are solved together (the blade-element thrust of the controls is the thrust
   that induces the inflow).

@@ -10,9 +10,9 @@ satisfies both at once,
 
 one scalar equation in :math:`C_T`. Its right side falls as :math:`C_T` (and so
 λ) grows, so the root is unique and bracketed by :math:`[0, C_T^{BE}(\lambda(0))]`;
-Brent's method finds it to round-off. If the controls give no positive thrust
-even with the free-stream inflow alone, there is no operating point and the
-call says so.
+:func:`rotorlib.aero.thrust.thrust_balance` (the solver the elastic rotor uses too)
+finds it to round-off. If the controls give no positive thrust even with the
+free-stream inflow alone, there is no operating point and the call says so.
 
 .. rubric:: References
 
@@ -22,12 +22,13 @@ Johnson, *Helicopter Theory* (1980), Sections 4.1 and 5.2; Leishman (2002), Sect
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .. import _validation as _v
+from ..exceptions import ConvergenceError
 from ..results import LinearInflow
 from .blade_element import rotor_coefficients
-from .momentum import MAX_THRUST_COEFFICIENT, linear_inflow
+from .momentum import linear_inflow
+from .thrust import thrust_balance
 
 __all__ = ["ConsistentInflow", "consistent_inflow"]
 
@@ -45,7 +46,7 @@ class ConsistentInflow:
     inflow : LinearInflow
         The inflow momentum theory gives for ``thrust_coefficient``.
     iterations : int
-        Thrust evaluations of Brent's method.
+        Thrust evaluations of the balance (:func:`~rotorlib.aero.thrust.thrust_balance`), the first included.
     converged : bool
         Whether the thrust balance closed to round-off.
     residual : float
@@ -103,6 +104,8 @@ def consistent_inflow(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cyclic
     ------
     ValueError
         If the controls give no positive thrust even with the free-stream inflow alone.
+    ConvergenceError
+        If the thrust balance does not close to round-off.
 
     Examples
     --------
@@ -138,22 +141,12 @@ def consistent_inflow(*, solidity, collective, twist=0.0, cyclic_cos=0.0, cyclic
         return rotor_coefficients(solidity=sigma, **controls, advance_ratio=mu, inflow=inflow, lift_slope=a,
                                   small_angle=True, flap=beta).thrust
 
-    free = thrust(0.0)
-    if not free > 0:
-        shown = ", ".join(f"{k} = {v:.4g}" for k, v in controls.items())
-        raise ValueError(f"these controls ({shown} rad) give no positive thrust: blade-element C_T = {free:.3g} "
-                         f"with the free-stream inflow alone at advance_ratio = {mu:g}, disk_angle = {alpha:g} rad; "
-                         f"raise the collective or change the disk angle")
-    high = min(free, MAX_THRUST_COEFFICIENT)
-    if thrust(high) - high > 0:   # the thrust falls as the inflow grows, except near advance_ratio = 1
-        raise ValueError(f"the thrust balance has no root below thrust_coefficient = {high:g} at advance_ratio = "
-                         f"{mu:g}: there the thrust does not fall as the inflow grows")
-    ct, info = brentq(lambda c: thrust(c) - c, 0.0, high, xtol=1e-16, rtol=4 * np.finfo(float).eps,
-                      full_output=True, disp=False)
-    residual = abs(thrust(ct) - ct)
-    converged = bool(info.converged and residual <= 1e-12 * max(ct, 1e-3))
-    if not converged:
-        raise RuntimeError(f"the thrust balance did not close: |C_T^BE - C_T| = {residual:.3g} after "
-                           f"{info.iterations} iterations ({info.flag})")
+    shown = ", ".join(f"{k} = {v:.4g}" for k, v in controls.items())
+    balance = thrust_balance(lambda ct: (thrust(ct), None), tol=4 * np.finfo(float).eps, max_iter=100,
+                             what=f"these controls ({shown} rad) at advance_ratio = {mu:g}, disk_angle = {alpha:g} rad")
+    ct, residual = balance.thrust_coefficient, balance.residual
+    if not residual <= 1e-12 * max(ct, 1e-3):
+        raise ConvergenceError(f"the thrust balance did not close: |C_T^BE - C_T| = {residual:.3g} after "
+                               f"{calls[0]} thrust evaluations")
     return ConsistentInflow(thrust_coefficient=float(ct), solidity=sigma, inflow=inflow_for(ct),
-                            iterations=calls[0], converged=converged, residual=float(residual))
+                            iterations=calls[0], converged=True, residual=float(residual))

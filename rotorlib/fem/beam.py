@@ -474,7 +474,8 @@ def uniform_beam_frequencies(*, speed, n_modes=5, n_elements=None, root="clamped
     else:
         beam = _uniform_model(_v.bounded_int(n_elements, "n_elements", 1, MAX_ELEMENTS), 3, root, hub)
     n_modes = beam._checked_modes(n_modes)
-    out = np.array([beam.frequencies(speed=float(s), n_modes=n_modes) for s in np.atleast_1d(speeds)]).reshape(-1, n_modes)
+    out = np.array([beam.frequencies(speed=float(s), n_modes=n_modes)
+                    for s in np.atleast_1d(speeds)]).reshape(-1, n_modes)
     return out[0] if speeds.ndim == 0 else out
 
 

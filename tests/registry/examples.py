@@ -8,7 +8,7 @@ _ROTOR = dict(n_blades=4, lock_number=5.5, solidity=0.07, lift_slope=5.73, drag_
               root="clamped", hub_offset=0.0, flexural_stiffness=1.0, mass_per_length=1.0, name="test")
 _DIMENSIONS = dict(name="test", n_blades=4, radius_m=4.91, rotor_speed_rad_s=44.4, chord_m=0.27,
                    flap_inertia_kg_m2=231.7, flap_spring_n_m_rad=113330.0, lift_slope=6.113, source="test")
-_CASE = dict(advance_ratio=0.3, collective=0.15, twist=-0.14, cyclic_cos=0.03, cyclic_sin=-0.09, shaft_tilt=-0.07)
+_CASE = dict(advance_ratio=0.3, collective=0.15, twist=-0.14, cyclic_cos=0.03, cyclic_sin=-0.09, disk_angle=0.07)
 
 ENTRIES = [
     Entry(examples.Rotor, _ROTOR),
@@ -17,7 +17,7 @@ ENTRIES = [
     Entry(examples.hingeless_rotor, {}),
     Entry(examples.FlightCase, _CASE),
     Entry(examples.FlightCase.from_degrees, dict(advance_ratio=0.3, collective=8.5, twist=-8.0, cyclic_cos=1.8,
-                                                  cyclic_sin=-5.4, shaft_tilt=-3.9)),
+                                                  cyclic_sin=-5.4, disk_angle=3.9)),
     Entry(examples.book_flight_cases, {}),
     Entry(examples.RotorDimensions, _DIMENSIONS),
     Entry(examples.RotorDimensions.lock_number, dict(air_density=1.225),

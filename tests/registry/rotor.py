@@ -14,13 +14,13 @@ _AX = _FIG.add_subplot()
 
 
 _CASE = book_flight_cases()[1]
-_QUICK = dict(n_modes=2, time_elements=2, time_nodes=9, tol=1e-8)   # a cheap valid call: mutations run it often
+_QUICK = dict(n_modes=2, n_elements=2, n_nodes=9, tol=1e-8)   # a cheap valid call: mutations run it often
 _RESPONSE = rotor.forward_flight_response(_ROTOR, _CASE, **_QUICK)
 _RECORD = ("rotor", "case", "inflow_model", "inflow_field", "thrust_coefficient", "iterations", "history",
            "time_error", "model", "response", "_tip", "_root")
 
 
-_SWEEP = rotor.forward_flight_stability(_ROTOR, np.linspace(0.0, 0.4, 3), n_modes=1)
+_SWEEP = rotor.forward_flight_stability(_ROTOR, advance_ratios=np.linspace(0.0, 0.4, 3), n_modes=1)
 _SWEEP_RECORD = ("advance_ratios", "exponents", "multipliers", "n_modes", "onset")
 _PAIR = tuple(_FIG.subplots(1, 2))
 _HUB = rotor.hub_loads(_RESPONSE)
@@ -40,7 +40,7 @@ def _clean(draw):
 def _plot(**kw):
     if len(_AX.get_children()) > 200:
         _AX.cla()
-    return rotor.hover_stability(_ROTOR, [0.0, 5.0]).plot(**kw)
+    return rotor.hover_stability(_ROTOR, lock_numbers=[0.0, 5.0]).plot(**kw)
 
 
 ENTRIES = [
@@ -51,8 +51,8 @@ ENTRIES = [
     Entry(rotor.HoverStability.plot, dict(ax=_AX), call=_plot, draws=True),
     Entry(rotor.forward_flight_response,
           dict(rotor=_ROTOR, case=_CASE, inflow="linear", nodes="lobatto", linear_model="drees", max_iter=50, **_QUICK),
-          counts=("n_modes", "time_elements", "time_nodes", "max_iter"),
-          costly=dict(time_elements=(1, 40), time_nodes=(2, 25), n_modes=(1, 8))),
+          counts=("n_modes", "n_elements", "n_nodes", "max_iter"),
+          costly=dict(n_elements=(1, 40), n_nodes=(2, 25), n_modes=(1, 8))),
     Entry(rotor.ForwardFlightResponse, dict.fromkeys(_RECORD),
           skip=dict.fromkeys(_RECORD, "a record: stores computed values")),
     Entry(rotor.ForwardFlightResponse.evaluate, dict(psi=np.linspace(0.0, 7.0, 5)), call=_RESPONSE.evaluate),
@@ -75,7 +75,7 @@ ENTRIES = [
           counts=("n_harmonics",)),
     Entry(plotting.rotor_loads, dict(loads=_HUB, ax=_PAIR, n_harmonics=8), call=_clean(plotting.rotor_loads),
           draws=True, counts=("n_harmonics",)),
-    Entry(rotor.trim, dict(rotor=_ROTOR, advance_ratio=0.3, thrust_coefficient=0.0057, shaft_tilt=-0.068,
+    Entry(rotor.trim, dict(rotor=_ROTOR, advance_ratio=0.3, thrust_coefficient=0.0057, disk_angle=0.068,
                            inflow="uniform", twist=-0.14, n_modes=1, tol=1e-8, max_iter=10),
           counts=("n_modes", "max_iter"), costly=dict(n_modes=(1, 3), max_iter=(1, 10))),
     Entry(rotor.TrimResult, dict.fromkeys(_TRIM_RECORD), skip=dict.fromkeys(_TRIM_RECORD, "a record")),
