@@ -458,9 +458,9 @@ def _counting_modes(monkeypatch):
     calls = []
     solve = RotatingBeam.modes
 
-    def counted(self, **kwargs):
+    def counted(self, *args, **kwargs):
         calls.append(kwargs)
-        return solve(self, **kwargs)
+        return solve(self, *args, **kwargs)
 
     monkeypatch.setattr(RotatingBeam, "modes", counted)
     return calls

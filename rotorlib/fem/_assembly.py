@@ -58,9 +58,10 @@ class ElementQuadrature:
     slopes: np.ndarray
     curvatures: np.ndarray
 
-    def derivative(self, k):
-        """The shape functions' k-th ξ-derivative at the points (k = 0, 1, 2)."""
-        return (self.values, self.slopes, self.curvatures)[k]
+
+def shape_derivative(quadrature, k):
+    """The shape functions' k-th ξ-derivative at the Gauss points (k = 0, 1, 2): (E, Q, A)."""
+    return (quadrature.values, quadrature.slopes, quadrature.curvatures)[k]
 
 
 def element_quadrature(nodes, order):
@@ -82,8 +83,11 @@ def element_quadrature(nodes, order):
 def element_matrices(quadrature, at_points, terms=FLAP_TERMS):
     """{term name: (E, A, A) element matrices} of each operator term."""
     q = quadrature
-    return {t.name: np.einsum("eq,eqa,eqb->eab", q.weights * at_points[t.property], q.derivative(t.derivative),
-                              q.derivative(t.derivative)) for t in terms}
+    out = {}
+    for t in terms:
+        n = shape_derivative(q, t.derivative)
+        out[t.name] = np.einsum("eq,eqa,eqb->eab", q.weights * at_points[t.property], n, n)
+    return out
 
 
 def energies(quadrature, at_points, local, speed, terms=FLAP_TERMS):
@@ -91,7 +95,7 @@ def energies(quadrature, at_points, local, speed, terms=FLAP_TERMS):
     q = quadrature
     out = {"inertia": 0.0, "stiffness": 0.0}
     for t in terms:
-        w = np.einsum("eqa,ean->eqn", q.derivative(t.derivative), local)
+        w = np.einsum("eqa,ean->eqn", shape_derivative(q, t.derivative), local)
         out[t.role] = out[t.role] + speed**t.speed_power * np.einsum("eq,eqn->n", q.weights * at_points[t.property],
                                                                       w**2)
     return out["stiffness"], out["inertia"]

@@ -15,7 +15,7 @@ from scipy.sparse.linalg import eigsh
 
 from .. import plotting
 
-__all__ = ["DENSE_LIMIT", "BeamModes", "lowest_eigenvectors"]
+__all__ = ["BeamModes"]
 
 #: Models with at most this many free degrees of freedom are solved densely.
 DENSE_LIMIT = 600

@@ -3,6 +3,7 @@
 import numpy as np
 
 from rotorlib import aero
+from rotorlib.aero import thrust
 from rotorlib.results import InflowSolution, LinearInflow, PeriodicResponse
 
 from . import Entry
@@ -61,4 +62,11 @@ ENTRIES = [
           call=lambda **kw: aero.blade_forcing(**_FORCING).terms[0].azimuthal(**kw)),
     Entry(aero.SeparableTerm.spanwise, dict(r=np.linspace(0, 1, 4)),
           call=lambda **kw: aero.blade_forcing(**_FORCING).terms[0].spanwise(**kw)),
+    Entry(thrust.thrust_balance, dict(blade_thrust=lambda ct: (0.01 - 0.5 * ct, None), tol=1e-12, max_iter=20,
+                                      what="a linear thrust"),
+          counts=("max_iter",), skip={"blade_thrust": "a callable: its outputs are the caller's",
+                                      "what": "a label for messages"}),
+    Entry(thrust.ThrustBalance, dict.fromkeys(("thrust_coefficient", "value", "blade_thrust", "iterations",
+                                               "history")),
+          skip=dict.fromkeys(("thrust_coefficient", "value", "blade_thrust", "iterations", "history"), "a record")),
 ]

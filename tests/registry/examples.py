@@ -25,4 +25,8 @@ ENTRIES = [
     Entry(examples.RotorDimensions.flexural_stiffness, dict(speed=6.9),
           call=lambda **kw: examples.RotorDimensions(**_DIMENSIONS).flexural_stiffness(**kw)),
     Entry(examples.bo105_dimensions, {}),
+    Entry(examples.Rotor.modal_basis, dict(n_modes=2), counts=("n_modes",),
+          call=lambda **kw: examples.Rotor(**_ROTOR).modal_basis(**kw)),
+    Entry(examples.Rotor.aero_scale, dict(lock_number=3.0),
+          call=lambda **kw: examples.Rotor(**_ROTOR).aero_scale(**kw)),
 ]

@@ -11,8 +11,8 @@ from functools import cache
 import numpy as np
 
 from rotorlib import aero, fem
-from rotorlib.fem import basis
-from rotorlib.results import BeamModes, CampbellDiagram
+from rotorlib.fem import BeamModes, basis
+from rotorlib.results import CampbellDiagram
 
 from . import Entry
 
@@ -71,7 +71,8 @@ ENTRIES = [
                hub_offset=0.1, root="clamped", n_elements=2, order=5),
           call=lambda **kw: fem.RotatingBeam(**kw).frequencies(speed=3.0, n_modes=2), counts=("n_elements", "order")),
     Entry(fem.RotatingBeam.uniform, dict(n_elements=2, order=4, root="hinged", hub_offset=0.05),
-          call=lambda **kw: fem.RotatingBeam.uniform(**kw).frequencies(speed=3.0, n_modes=2), counts=("n_elements", "order")),
+          call=lambda **kw: fem.RotatingBeam.uniform(**kw).frequencies(speed=3.0, n_modes=2),
+          counts=("n_elements", "order")),
     Entry(fem.RotatingBeam.mass_matrix, {}, call=lambda: _beam().mass_matrix().toarray()),
     Entry(fem.RotatingBeam.bending_stiffness, {}, call=lambda: _beam().bending_stiffness().toarray()),
     Entry(fem.RotatingBeam.centrifugal_stiffness, dict(speed=3.0),
@@ -121,4 +122,17 @@ ENTRIES = [
                                     "_loads")}),
     Entry(fem.ReducedRotorModel.coefficients, dict(psi=0.3),
           call=lambda **kw: fem.reduce(_beam(), _forcing(), speed=6.0, n_modes=2, scale=2.0).coefficients(**kw)),
+    Entry(fem.ReducedRotorModel.modal_forcing, dict(psi=np.linspace(0.0, 7.0, 4)),
+          call=lambda **kw: fem.reduce(_beam(), _forcing(), speed=6.0, n_modes=2, scale=2.0).modal_forcing(**kw)),
+    Entry(fem.modal_basis, dict(beam=_beam(), speed=6.0, n_modes=2), counts=("n_modes",)),
+    Entry(fem.ModalBasis, dict(beam=None, speed=None, modes=None, mass=None, structural_stiffness=None),
+          skip={k: RECORD for k in ("beam", "speed", "modes", "mass", "structural_stiffness")}),
+    Entry(fem.ModalBasis.reduce, dict(forcing=_forcing(), scale=2.0),
+          call=lambda **kw: fem.modal_basis(_beam(), speed=6.0, n_modes=2).reduce(**kw)),
+    # -- the beam's public evaluators
+    Entry(fem.RotatingBeam.mass_per_length_at, dict(x=np.linspace(0.0, 1.0, 5)),
+          call=lambda **kw: _beam().mass_per_length_at(**kw)),
+    Entry(fem.RotatingBeam.flexural_stiffness_at, dict(x=np.linspace(0.0, 1.0, 5)),
+          call=lambda **kw: _beam().flexural_stiffness_at(**kw)),
+    Entry(fem.RotatingBeam.flap_inertia, {}, call=lambda: _beam().flap_inertia()),
 ]
