@@ -183,14 +183,16 @@ def test_matrices_symmetric_positive_definite():
 def test_rotation_stiffens(s1, s2):
     lo, hi = sorted((s1, s2))
     beam = fem.RotatingBeam.uniform(n_elements=3, order=8)
-    assert np.all(beam.modes(speed=hi, n_modes=4).frequencies >= beam.modes(speed=lo, n_modes=4).frequencies * (1 - 1e-12))
+    assert np.all(beam.modes(speed=hi, n_modes=4).frequencies
+                  >= beam.modes(speed=lo, n_modes=4).frequencies * (1 - 1e-12))
 
 
 def test_stations_and_callables_agree_and_converge():
     stations = np.linspace(0, 1, 6)
     ei, m = 1.0 - 0.5 * stations, 1.0 - 0.3 * stations
     a = fem.RotatingBeam(ei, m, stations=stations, n_elements=5, order=9).modes(speed=8.0, n_modes=4).frequencies
-    b = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, lambda x: 1.0 - 0.3 * x, n_elements=5, order=9).modes(speed=8.0, n_modes=4)
+    b = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, lambda x: 1.0 - 0.3 * x, n_elements=5,
+                         order=9).modes(speed=8.0, n_modes=4)
     assert a == pytest.approx(b.frequencies, rel=1e-12)
     finer = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, lambda x: 1.0 - 0.3 * x, n_elements=10, order=12)
     assert a == pytest.approx(finer.modes(speed=8.0, n_modes=4).frequencies, rel=1e-11)
@@ -200,7 +202,8 @@ def test_stations_on_a_fine_uniform_mesh_do_not_make_tiny_elements():
     stations = np.linspace(0.0, 1.0, 11)   # 0.1, 0.2, ... are not exactly on linspace(0, 1, 401)
     beam = fem.RotatingBeam(1.0 - 0.5 * stations, 1.0, stations=stations, n_elements=400, order=3)
     assert beam.n_elements == 400 and np.diff(beam.nodes).min() > 1e-3
-    ref = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, 1.0, n_elements=10, order=12).modes(speed=6.0, n_modes=3).frequencies
+    ref = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, 1.0, n_elements=10,
+                           order=12).modes(speed=6.0, n_modes=3).frequencies
     assert beam.modes(speed=6.0, n_modes=3).frequencies == pytest.approx(ref, rel=1e-9)
 
 
@@ -246,9 +249,11 @@ BAD = [
     (lambda: fem.uniform_beam_frequencies(speed=[[1.0]]), ValueError, "speed must be a scalar or a 1-D array"),
     (lambda: fem.RotatingBeam.uniform(n_elements=1, order=3).modes(speed=1.0, n_modes=3), ValueError,
      "n_modes must be an integer in [1, 2] (this model has 2 degrees of freedom"),
-    (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=10**6), ValueError, "n_modes must be an integer in [1, 40]"),
+    (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=10**6), ValueError,
+     "n_modes must be an integer in [1, 40]"),
     (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=0), ValueError, "n_modes must be an integer"),
-    (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=2, points=10**9), ValueError, "points must be an integer in"),
+    (lambda: fem.RotatingBeam.uniform().modes(speed=1.0, n_modes=2, points=10**9), ValueError,
+     "points must be an integer in"),
     (lambda: fem.RotatingBeam.uniform().modes(speed=1e4, n_modes=2), ValueError, "speed must lie in [0, 1000]"),
     (lambda: fem.RotatingBeam.uniform().shape_values(np.ones(40), [0.5, 1.5]), ValueError, "x must lie in [0, 1]"),
     (lambda: fem.RotatingBeam.uniform().shape_values(np.ones(39), 0.5), ValueError, "vectors must have shape (40,)"),
@@ -352,3 +357,36 @@ def test_frobenius_bad_input():
         fem.frobenius_frequencies(speed=1e6)
     with pytest.raises(ValueError, match="speed must be non-negative"):
         fem.frobenius_frequencies(speed=-1.0)
+
+
+def test_the_beams_evaluators_are_its_properties():
+    beam = fem.RotatingBeam(lambda x: 1.0 - 0.5 * x, lambda x: 2.0 - x, hub_offset=0.2, n_elements=3, order=5)
+    x = np.linspace(0.0, 1.0, 7)
+    np.testing.assert_array_equal(beam.flexural_stiffness_at(x), 1.0 - 0.5 * x)
+    np.testing.assert_array_equal(beam.mass_per_length_at(x), 2.0 - x)
+    # J = ∫ (2 - ξ)(h + (1 - h)ξ)² (1 - h) dξ, h = 0.2: exact for the 48-point rule (a cubic)
+    h = 0.2
+    exact = (1 - h) * (2 * (h**2 + h * (1 - h) + (1 - h) ** 2 / 3)
+                       - (h**2 / 2 + 2 * h * (1 - h) / 3 + (1 - h) ** 2 / 4))
+    assert beam.flap_inertia() == pytest.approx(exact, rel=1e-14)
+    assert fem.RotatingBeam.uniform().flap_inertia() == pytest.approx(1 / 3, rel=1e-14)
+    with pytest.raises(ValueError, match="x"):
+        beam.mass_per_length_at(1.5)
+
+
+def test_a_modal_basis_reduces_any_forcing_as_reduce_does():
+    from rotorlib import aero
+
+    beam = fem.RotatingBeam.uniform(hub_offset=0.1)
+    basis = fem.modal_basis(beam, speed=6.0, n_modes=3)
+    psi = np.linspace(0.0, 2 * np.pi, 9)
+    for forcing in (aero.blade_forcing(advance_ratio=0.3, collective=0.1, cyclic_sin=-0.05, inflow=0.04),
+                    aero.blade_forcing(advance_ratio=0.0, inflow=0.0)):
+        direct = fem.reduce(beam, forcing, speed=6.0, n_modes=3, scale=7.0)
+        shared = basis.reduce(forcing, scale=7.0)
+        for a, b in zip(direct.coefficients(0.7), shared.coefficients(0.7), strict=True):
+            np.testing.assert_array_equal(a, b)
+        expected = np.array([direct.coefficients(p)[3] for p in psi])
+        np.testing.assert_allclose(shared.modal_forcing(psi), expected, rtol=1e-14, atol=1e-14)
+    with pytest.raises(ValueError, match="psi"):
+        shared.modal_forcing(np.ones((2, 2)))
