@@ -25,7 +25,6 @@ import numpy as np
 
 from .. import _validation as _v
 from ..exceptions import ConvergenceError
-from ..results import LinearInflow
 from .blade_element import rotor_coefficients
 from .momentum import linear_inflow
 from .thrust import thrust_balance
@@ -44,7 +43,7 @@ class ConsistentInflow:
     solidity : float
         σ, so that ``thrust_per_solidity`` is :math:`C_T/\\sigma`.
     inflow : LinearInflow
-        The inflow momentum theory gives for ``thrust_coefficient``.
+        The inflow momentum theory gives for ``thrust_coefficient`` (from :func:`~rotorlib.aero.linear_inflow`).
     iterations : int
         Thrust evaluations of the balance (:func:`~rotorlib.aero.thrust.thrust_balance`), the first included.
     converged : bool
@@ -55,7 +54,7 @@ class ConsistentInflow:
 
     thrust_coefficient: float
     solidity: float
-    inflow: LinearInflow
+    inflow: object
     iterations: int
     converged: bool
     residual: float

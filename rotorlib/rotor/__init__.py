@@ -23,16 +23,33 @@ One package, one module per solver, each result class beside the solver that ret
 * :mod:`~rotorlib.rotor.forward_flight` -- :func:`forward_flight_response`, :class:`ForwardFlightResponse`;
 * :mod:`~rotorlib.rotor.flight_stability` -- :func:`forward_flight_stability`, :class:`ForwardFlightStability`;
 * :mod:`~rotorlib.rotor.loads` -- :func:`root_loads`, :func:`hub_loads`, :class:`RotorLoads`;
-* :mod:`~rotorlib.rotor.trim` -- :func:`trim`, :class:`TrimResult`.
+* :mod:`~rotorlib.rotor.trimming` -- :func:`trim`, :class:`TrimResult` (the module named apart from
+  the function).
 """
 
-from .flight_stability import ForwardFlightStability, forward_flight_stability
-from .forward_flight import ForwardFlightResponse, forward_flight_response
-from .hover import HoverStability, hover_stability
-from .loads import RotorLoads, hub_loads, root_loads
-from .model import FlightCase, Rotor
-from .trim import TrimResult, trim
+from ._common import MAX_ADVANCE_RATIO, MAX_SLOPE
+from .flight_stability import (
+    MAX_BRANCH_STEP,
+    MAX_STABILITY_MODES,
+    MAX_SWEEP,
+    MIN_MULTIPLIER_RATIO,
+    ForwardFlightStability,
+    forward_flight_stability,
+)
+from .forward_flight import (
+    INFLOWS,
+    TIME_ERROR_REFUSE,
+    TIME_ERROR_WARN,
+    ForwardFlightResponse,
+    forward_flight_response,
+)
+from .hover import MAX_LOCK_NUMBERS, HoverStability, hover_stability
+from .loads import LOAD_POINTS_PER_BLADE, RotorLoads, hub_loads, root_loads
+from .model import MAX_MODES, FlightCase, Rotor
+from .trimming import TrimResult, trim
 
-__all__ = ["FlightCase", "ForwardFlightResponse", "ForwardFlightStability", "HoverStability", "Rotor", "RotorLoads",
+__all__ = ["INFLOWS", "LOAD_POINTS_PER_BLADE", "MAX_ADVANCE_RATIO", "MAX_BRANCH_STEP", "MAX_LOCK_NUMBERS", "MAX_MODES",
+           "MAX_SLOPE", "MAX_STABILITY_MODES", "MAX_SWEEP", "MIN_MULTIPLIER_RATIO", "TIME_ERROR_REFUSE", "TIME_ERROR_WARN",
+           "FlightCase", "ForwardFlightResponse", "ForwardFlightStability", "HoverStability", "Rotor", "RotorLoads",
            "TrimResult", "forward_flight_response", "forward_flight_stability", "hover_stability", "hub_loads",
            "root_loads", "trim"]
