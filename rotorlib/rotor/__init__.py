@@ -48,8 +48,30 @@ from .loads import LOAD_POINTS_PER_BLADE, RotorLoads, hub_loads, root_loads
 from .model import MAX_MODES, FlightCase, Rotor
 from .trimming import TrimResult, trim
 
-__all__ = ["INFLOWS", "LOAD_POINTS_PER_BLADE", "MAX_ADVANCE_RATIO", "MAX_BRANCH_STEP", "MAX_LOCK_NUMBERS", "MAX_MODES",
-           "MAX_SLOPE", "MAX_STABILITY_MODES", "MAX_SWEEP", "MIN_MULTIPLIER_RATIO", "TIME_ERROR_REFUSE", "TIME_ERROR_WARN",
-           "FlightCase", "ForwardFlightResponse", "ForwardFlightStability", "HoverStability", "Rotor", "RotorLoads",
-           "TrimResult", "forward_flight_response", "forward_flight_stability", "hover_stability", "hub_loads",
-           "root_loads", "trim"]
+__all__ = [
+    "INFLOWS",
+    "LOAD_POINTS_PER_BLADE",
+    "MAX_ADVANCE_RATIO",
+    "MAX_BRANCH_STEP",
+    "MAX_LOCK_NUMBERS",
+    "MAX_MODES",
+    "MAX_SLOPE",
+    "MAX_STABILITY_MODES",
+    "MAX_SWEEP",
+    "MIN_MULTIPLIER_RATIO",
+    "TIME_ERROR_REFUSE",
+    "TIME_ERROR_WARN",
+    "FlightCase",
+    "ForwardFlightResponse",
+    "ForwardFlightStability",
+    "HoverStability",
+    "Rotor",
+    "RotorLoads",
+    "TrimResult",
+    "forward_flight_response",
+    "forward_flight_stability",
+    "hover_stability",
+    "hub_loads",
+    "root_loads",
+    "trim",
+]
