@@ -164,6 +164,7 @@ def root_loads(response):
     Examples
     --------
     >>> from rotorlib.examples import book_flight_cases, hingeless_rotor
+    >>> from rotorlib.rotor import forward_flight_response
     >>> loads = root_loads(forward_flight_response(hingeless_rotor(), book_flight_cases()[1]))
     >>> loads.names, loads.values.shape
     (('shear', 'moment'), (256, 2))
@@ -214,6 +215,7 @@ def hub_loads(response):
     Examples
     --------
     >>> from rotorlib.examples import book_flight_cases, hingeless_rotor
+    >>> from rotorlib.rotor import forward_flight_response
     >>> hub = hub_loads(forward_flight_response(hingeless_rotor(), book_flight_cases()[1]))
     >>> hub.amplitude("vertical_force", 1) < 1e-12 * hub.amplitude("vertical_force", 0)
     True
