@@ -1,94 +1,54 @@
-"""Result objects returned by rotorlib's solvers.
+"""Every result record of rotorlib, in one place to look them up (floor 5: a facade that defines nothing).
 
-Small frozen dataclasses: fields are documented with shape and units, derived
-quantities are properties, and ``.plot()`` delegates to :mod:`rotorlib.plotting`
-(imported only when a plot is asked for, so results stay cheap to create).
+Each record is a frozen dataclass defined beside the solver that returns it (``TimeResponse`` in
+:mod:`rotorlib.timefe`, ``FloquetResult`` in :mod:`rotorlib.stability`, ``ForwardFlightResponse`` in
+:mod:`rotorlib.rotor`, ...): its fields are documented with shape and units, derived quantities are
+properties, and ``.plot()`` draws it through :mod:`rotorlib.plotting`. Nothing in rotorlib imports this
+module; it is for readers and for code that wants every record by one name.
 """
 
-from dataclasses import dataclass
-
-import numpy as np
-
 from ._fourier import fourier_series
+from .aero import ConsistentInflow, InflowSolution, LinearInflow, RotorCoefficients
+from .aero.thrust import ThrustBalance
+from .beams import UniformBeamModes
+from .examples import OscillatorExample
+from .fem import BeamModes
+from .fem.bar import BarSolution
+from .fem.campbell import CampbellDiagram
+from .flap import FlightCondition, PeriodicResponse
 from .integrate import RK4Result
+from .periodic import HarmonicResponse
+from .rotor import ForwardFlightResponse, ForwardFlightStability, HoverStability, RotorLoads, TrimResult
 from .stability import EigenStability, FloquetResult, RootLocus, StabilityOnset
 from .timefe import TimeResponse
-
-
-# Chapters 1-2: FrequencyResponse, ModalAnalysis (vibration), InflowSolution, LinearInflow (aero),
-# CampbellDiagram (fem.campbell) and PeriodicResponse (flap) live beside their solvers and are re-exported here.
-# Interim: loaded on first access, because stability, timefe, integrate, fem.beam and aero.operating still
-# import from this module at import time (a plain import would close a cycle); once they no longer do, this
-# block becomes `from .vibration import FrequencyResponse, ModalAnalysis` and its three siblings.
-def __getattr__(name):
-    if name in ("FrequencyResponse", "ModalAnalysis"):
-        from . import vibration as home
-    elif name in ("InflowSolution", "LinearInflow"):
-        from .aero import momentum as home
-    elif name == "CampbellDiagram":
-        from .fem.campbell import CampbellDiagram
-
-        return CampbellDiagram
-    elif name == "PeriodicResponse":
-        from .flap import blade as home
-    else:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(home, name)
-
+from .vibration import FrequencyResponse, ModalAnalysis
 
 __all__ = [
+    "BarSolution",
     "BeamModes",
-    "CampbellDiagram",  # noqa: F822 (re-exported on access, see __getattr__)
+    "CampbellDiagram",
+    "ConsistentInflow",
     "EigenStability",
+    "FlightCondition",
     "FloquetResult",
-    "FrequencyResponse",  # noqa: F822 (re-exported on access, see __getattr__)
-    "InflowSolution",  # noqa: F822 (re-exported on access, see __getattr__)
-    "LinearInflow",  # noqa: F822 (re-exported on access, see __getattr__)
-    "ModalAnalysis",  # noqa: F822 (re-exported on access, see __getattr__)
-    "PeriodicResponse",  # noqa: F822 (re-exported on access, see __getattr__)
+    "ForwardFlightResponse",
+    "ForwardFlightStability",
+    "FrequencyResponse",
+    "HarmonicResponse",
+    "HoverStability",
+    "InflowSolution",
+    "LinearInflow",
+    "ModalAnalysis",
+    "OscillatorExample",
+    "PeriodicResponse",
     "RK4Result",
     "RootLocus",
+    "RotorCoefficients",
+    "RotorLoads",
     "StabilityOnset",
+    "ThrustBalance",
     "TimeResponse",
+    "TrimResult",
+    "UniformBeamModes",
     "fourier_series",
 ]
-
-
-@dataclass(frozen=True, eq=False)
-class BeamModes:
-    r"""Natural frequencies and mode shapes of a rotating beam at one speed.
-
-    Attributes
-    ----------
-    speed : float
-        λ = Ω sqrt(m0 L⁴/EI0).
-    frequencies : ndarray, shape (n_modes,)
-        ω̄ = ω sqrt(m0 L⁴/EI0), ascending.
-    per_rev : ndarray, shape (n_modes,)
-        ω/Ω = ω̄/λ (inf at λ = 0).
-    x : ndarray, shape (n_points,)
-        ξ = x/L where the shapes are given.
-    shapes : ndarray, shape (n_points, n_modes)
-        Mode shapes, unit maximum, positive tip deflection.
-    vectors : ndarray, shape (n_dof, n_modes)
-        The same modes as finite-element vectors (free degrees of freedom).
-    """
-
-    speed: float
-    frequencies: np.ndarray
-    per_rev: np.ndarray
-    x: np.ndarray
-    shapes: np.ndarray
-    vectors: np.ndarray
-
-    def plot(self, ax=None):
-        """Plot the mode shapes against x/L.
-
-        Parameters
-        ----------
-        ax : matplotlib Axes, optional
-            The Axes to draw on; a new figure's Axes when None.
-        """
-        from . import plotting
-
-        return plotting.beam_mode_shapes(self, ax=ax)

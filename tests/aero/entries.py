@@ -5,7 +5,7 @@ from matplotlib.figure import Figure
 from registry import Entry
 
 from rotorlib import aero
-from rotorlib.aero import InflowSolution, LinearInflow
+from rotorlib.aero import InflowSolution, LinearInflow, thrust
 from rotorlib.flap import PeriodicResponse
 
 _POLAR_FIG = Figure(figsize=(2.0, 2.0))
@@ -72,4 +72,11 @@ ENTRIES = [
           call=lambda **kw: aero.blade_forcing(**_FORCING).terms[0].azimuthal(**kw)),
     Entry(aero.SeparableTerm.spanwise, dict(r=np.linspace(0, 1, 4)),
           call=lambda **kw: aero.blade_forcing(**_FORCING).terms[0].spanwise(**kw)),
+    Entry(thrust.thrust_balance, dict(blade_thrust=lambda ct: (0.01 - 0.5 * ct, None), tol=1e-12, max_iter=20,
+                                      what="a linear thrust"),
+          counts=("max_iter",), skip={"blade_thrust": "a callable: its outputs are the caller's",
+                                      "what": "a label for messages"}),
+    Entry(thrust.ThrustBalance, dict.fromkeys(("thrust_coefficient", "value", "blade_thrust", "iterations",
+                                               "history")),
+          skip=dict.fromkeys(("thrust_coefficient", "value", "blade_thrust", "iterations", "history"), "a record")),
 ]

@@ -17,7 +17,7 @@ def test_stand_in_rotor_flies_at_1189_per_rev():
     first = frobenius_frequencies(speed=rotor.speed, n_modes=1, root="clamped")[0]
     assert abs(first / rotor.speed - examples.FLAP_FREQUENCY) < 1e-9
     # the book's 200 cubic elements give the same rotor to ~1e-6 (O(h^4) of 200 elements)
-    book = rotor.blade(n_elements=200, order=3).frequencies(rotor.speed, 1)[0] / rotor.speed
+    book = rotor.blade(n_elements=200, order=3).frequencies(speed=rotor.speed, n_modes=1)[0] / rotor.speed
     assert abs(book - examples.FLAP_FREQUENCY) < 1e-6
     with pytest.raises(dataclasses.FrozenInstanceError):
         rotor.speed = 7.0
@@ -39,11 +39,11 @@ def test_book_cases_in_radians():
     (lambda: examples.Rotor(**{**_kw(), "root": "free"}), "root"),
     (lambda: examples.Rotor(**{**_kw(), "mass_per_length": -1.0}), "mass_per_length"),
     (lambda: examples.FlightCase(advance_ratio=0.3, collective=8.5, twist=0, cyclic_cos=0, cyclic_sin=0,
-                                 shaft_tilt=0), "collective"),
+                                 disk_angle=0), "collective"),
     (lambda: examples.FlightCase.from_degrees(advance_ratio=0.3, collective=95, twist=0, cyclic_cos=0,
-                                              cyclic_sin=0, shaft_tilt=0), "collective"),
+                                              cyclic_sin=0, disk_angle=0), "collective"),
     (lambda: examples.FlightCase.from_degrees(advance_ratio=-0.1, collective=5, twist=0, cyclic_cos=0,
-                                              cyclic_sin=0, shaft_tilt=0), "advance_ratio"),
+                                              cyclic_sin=0, disk_angle=0), "advance_ratio"),
 ])
 def test_bad_input_named(call, word):
     with pytest.raises((ValueError, TypeError), match=word):
