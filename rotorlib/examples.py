@@ -210,7 +210,7 @@ class RotorDimensions:
         rho = _v.bounded(air_density, "air_density", 1e-6, 2.0, unit=" kg/m³")
         return rho * self.lift_slope * self.chord_m * self.radius_m**4 / self.flap_inertia_kg_m2
 
-    def flexural_stiffness(self, speed):
+    def flexural_stiffness(self, *, speed):
         r"""The uniform blade's EI in N m² that a nondimensional speed λ = Ω·sqrt(mR⁴/EI) implies (derived).
 
         EI = mΩ²R⁴/λ², with m = :attr:`mass_per_length`.

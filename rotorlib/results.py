@@ -12,7 +12,7 @@ from .aero import ConsistentInflow, InflowSolution, LinearInflow, RotorCoefficie
 from .aero.thrust import ThrustBalance
 from .beams import UniformBeamModes
 from .examples import OscillatorExample
-from .fem import BeamModes
+from .fem import AeroMatrices, BeamModes, ElementQuadrature, ModalBasis, ReducedRotorModel
 from .fem.bar import BarSolution
 from .fem.campbell import CampbellDiagram
 from .flap import FlightCondition, PeriodicResponse
@@ -24,11 +24,13 @@ from .timefe import TimeResponse
 from .vibration import FrequencyResponse, ModalAnalysis
 
 __all__ = [
+    "AeroMatrices",
     "BarSolution",
     "BeamModes",
     "CampbellDiagram",
     "ConsistentInflow",
     "EigenStability",
+    "ElementQuadrature",
     "FlightCondition",
     "FloquetResult",
     "ForwardFlightResponse",
@@ -39,9 +41,11 @@ __all__ = [
     "InflowSolution",
     "LinearInflow",
     "ModalAnalysis",
+    "ModalBasis",
     "OscillatorExample",
     "PeriodicResponse",
     "RK4Result",
+    "ReducedRotorModel",
     "RootLocus",
     "RotorCoefficients",
     "RotorLoads",

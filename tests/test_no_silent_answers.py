@@ -92,7 +92,7 @@ def test_the_classical_flap_closed_form_refuses_advance_ratios_beyond_one():
     blade = rl.flap.FlappingBlade(lock_number=8.0, advance_ratio=np.sqrt(2), collective=0.1)
     with pytest.raises(ValueError, match=r"advance_ratio = 1\.41421: use harmonic_balance"):
         blade.classical_coefficients()
-    assert np.isfinite(blade.harmonic_balance(4).mean)         # the method that holds at any μ still answers
+    assert np.isfinite(blade.harmonic_balance(n_harmonics=4).mean)   # the method that holds at any μ still answers
 
 
 def test_floquet_refuses_up_front_what_it_would_need_more_than_max_steps_for():

@@ -81,13 +81,15 @@ def violations(words=None, found=None):
     for where, area, sig in found:
         params = [p for p in sig.parameters.values() if p.name not in ("self", "cls")
                   and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
-        for index, p in enumerate(params):
+        subjects = True     # still in the leading run of subjects
+        for p in params:
             areas.setdefault(p.name, set()).add(area)
             if p.name in banned:
                 problems.append(f"{where}: parameter {p.name!r} — the vocabulary's word is {banned[p.name]!r}")
             kind = words.get(p.name, ("any",))[0]
             positional = p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)
-            if area != "plotting" and positional and (kind == "keyword" or (kind == "leading" and index > 0)):
+            subjects = subjects and kind == "leading"
+            if area != "plotting" and positional and (kind == "keyword" or (kind == "leading" and not subjects)):
                 problems.append(f"{where}: {p.name!r} must be keyword-only ({kind} in DESIGN.md §3)")
     for name, where in sorted(areas.items()):
         if len(where) > 1 and name not in words and not name.startswith("_"):
@@ -111,8 +113,8 @@ def test_each_rule_can_fail():
     def f(system, speed, *, time_elements=1, other=2):
         """A function breaking three rules."""
 
-    def g(beam, system):
-        """``system`` leads only when it comes first."""
+    def g(x, system, *, beam):
+        """``system`` leads only in the leading run."""
 
     words = {"system": ("leading", ()), "speed": ("keyword", ()), "n_elements": ("keyword", ("time_elements",)),
              "beam": ("leading", ())}
@@ -124,6 +126,7 @@ def test_each_rule_can_fail():
     assert any("g: 'system' must be keyword-only" in p for p in problems)
     assert any("'other' is a parameter in ['aero', 'timefe']" in p for p in problems)
     assert not any(p.startswith("f: 'system'") for p in problems)
+    assert not violations(words, [("two", "rotor", inspect.signature(lambda beam, system, *, speed: None))])
 
 
 @pytest.mark.parametrize("bad", ["| `x` | m | u | sometimes | |"])

@@ -69,7 +69,7 @@ def _nu(value):
     return nu
 
 
-def hover_flap_roots(lock_number, *, flap_frequency=1.0):
+def hover_flap_roots(*, lock_number, flap_frequency=1.0):
     r"""Roots per rev of the hover flap equation :math:`\beta'' + \frac\gamma8\beta' + \nu^2\beta = 0`.
 
     :math:`s = -\gamma/16 \pm i\sqrt{\nu^2 - (\gamma/16)^2}`, a complex pair
@@ -90,7 +90,7 @@ def hover_flap_roots(lock_number, *, flap_frequency=1.0):
 
     Examples
     --------
-    >>> hover_flap_roots(8.0)
+    >>> hover_flap_roots(lock_number=8.0)
     array([-0.5+0.8660254j, -0.5-0.8660254j])
     """
     gamma, nu = _lock(lock_number), _nu(flap_frequency)
@@ -237,7 +237,7 @@ class FlappingBlade:
                      - (gx * c + gy * s) * (1 / 8 + mu * s / 6))
         return damping, stiffness, force
 
-    def harmonic_balance(self, n_harmonics=6):
+    def harmonic_balance(self, *, n_harmonics=6):
         r"""Periodic solution as a Fourier series with ``n_harmonics`` harmonics (Eq. (1.107)).
 
         Galerkin harmonic balance: the residual of the truncated series is made
@@ -323,7 +323,7 @@ class FlappingBlade:
         """
         if self.flap_frequency != 1.0:
             raise ValueError(f"classical_coefficients needs flap_frequency = 1, got {self.flap_frequency!r}; "
-                             "use harmonic_balance(1) for the same truncation with a flap spring")
+                             "use harmonic_balance(n_harmonics=1) for the same truncation with a flap spring")
         g, mu = self.lock_number, self.advance_ratio
         if mu > _v.MAX_ADVANCE_RATIO:
             raise ValueError(f"classical_coefficients is a first-harmonic, small-μ theory (it divides by 1 − μ²/2, "
@@ -378,7 +378,7 @@ class FlappingBlade:
         return sol.y[0], sol.y[1]
 
 
-def flap_instability_onset(lock_number, *, flap_frequency=1.0, max_advance_ratio=MAX_BLADE_ADVANCE_RATIO):
+def flap_instability_onset(*, lock_number, flap_frequency=1.0, max_advance_ratio=MAX_BLADE_ADVANCE_RATIO):
     r"""The advance ratio at which the blade's free flapping turns unstable (book §4.7).
 
     :func:`rotorlib.stability.instability_onset` on :meth:`FlappingBlade.floquet` with μ as the parameter:
@@ -401,7 +401,7 @@ def flap_instability_onset(lock_number, *, flap_frequency=1.0, max_advance_ratio
 
     Examples
     --------
-    >>> onset = flap_instability_onset(8.0)
+    >>> onset = flap_instability_onset(lock_number=8.0)
     >>> round(onset.parameter, 4), onset.kind
     (1.3919, '+1')
     """

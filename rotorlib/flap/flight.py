@@ -114,7 +114,7 @@ def flight_condition(*, lock_number, solidity, advance_ratio, collective, twist=
     FlappingBlade(**blade_args)   # validates the blade's arguments once, by name
 
     def flap(inflow):
-        response = FlappingBlade(**blade_args, inflow=inflow).harmonic_balance(n_h)
+        response = FlappingBlade(**blade_args, inflow=inflow).harmonic_balance(n_harmonics=n_h)
         largest = float(np.max(np.abs(response(np.linspace(0.0, 2 * np.pi, 4 * n_h + 16)))))
         if largest >= np.pi / 2:
             shown = ", ".join(f"{k} = {v:.4g}" for k, v in blade_args.items())
@@ -126,4 +126,4 @@ def flight_condition(*, lock_number, solidity, advance_ratio, collective, twist=
                               cyclic_sin=cyclic_sin, advance_ratio=advance_ratio, disk_angle=disk_angle,
                               lift_slope=lift_slope, model=model, flap=flap)
     blade = FlappingBlade(**blade_args, inflow=point.inflow)
-    return FlightCondition(blade=blade, operating_point=point, response=blade.harmonic_balance(n_h))
+    return FlightCondition(blade=blade, operating_point=point, response=blade.harmonic_balance(n_harmonics=n_h))

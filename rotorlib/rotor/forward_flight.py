@@ -132,7 +132,7 @@ class ForwardFlightResponse:
         :math:`m_0\Omega^2R^3` (from the modes' curvature, the mode-displacement method; zero for a hinged root)."""
         return self._root @ self.modal_coordinates
 
-    def harmonics(self, n_harmonics=6):
+    def harmonics(self, *, n_harmonics=6):
         """Mean and the cos nψ, sin nψ coefficients (n = 1..N) of the tip deflection w(R, ψ)/R.
 
         Parameters

@@ -64,7 +64,7 @@ def _trim_moments(response, scale):
     ``scale``; for a hinged blade without offset, whose hub takes no moment, of the tip deflection (over R): zero
     first-harmonic flapping relative to the shaft."""
     if response.rotor.root == "hinged" and response.rotor.hub_offset == 0:
-        _, cos, sin = response.harmonics(1)
+        _, cos, sin = response.harmonics(n_harmonics=1)
         return float(cos[0]), float(sin[0])
     loads = root_loads(response)
     c1 = loads.harmonics[1, 1] + response.rotor.hub_offset * loads.harmonics[1, 0]

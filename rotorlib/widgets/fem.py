@@ -32,10 +32,10 @@ def rotating_beam_explorer(fig, *, speed, root="clamped", n_elements=None, n_mod
     -------
     matplotlib Axes
     """
-    reference = RotatingBeam.uniform(root=root).modes(speed, n_modes)
+    reference = RotatingBeam.uniform(root=root).modes(speed=speed, n_modes=n_modes)
     if n_elements is None:
         return plotting.rotating_beam_frame(fig, reference, title=f"{root} root, λ = {speed:g} (default elements)")
-    modes = RotatingBeam.uniform(root=root, n_elements=n_elements, order=3).modes(speed, n_modes)
+    modes = RotatingBeam.uniform(root=root, n_elements=n_elements, order=3).modes(speed=speed, n_modes=n_modes)
     errors = np.abs(modes.frequencies / np.where(reference.frequencies > 0, reference.frequencies, 1.0) - 1)
     return plotting.rotating_beam_frame(fig, modes, errors=errors,
                                         title=f"{root} root, λ = {speed:g}, {n_elements} cubic elements")

@@ -23,7 +23,7 @@ HOVER_STEP = 0.1
 #: Fixed real-axis view of the hover explorer's root plane, per rev.
 HOVER_REAL_VIEW = (-2.2, 0.2)
 #: Fixed controls of the forward-flight explorer, degrees (book §5.3's case 2 except θ0, θ1s and μ).
-FLIGHT_CONTROLS = {"twist": -8.0, "cyclic_cos": 1.8, "shaft_tilt": -3.9}
+FLIGHT_CONTROLS = {"twist": -8.0, "cyclic_cos": 1.8, "disk_angle": 3.9}
 #: Modes of the forward-flight explorer's blade.
 FLIGHT_MODES = 3
 #: Ranges of the forward-flight explorer: μ, and θ0, θ1s in degrees.
@@ -53,7 +53,7 @@ def _damping_ratios(roots, pairs):
 
 
 def _rigid(gammas, flap_frequency):
-    roots = np.array([hover_flap_roots(g, flap_frequency=flap_frequency) for g in gammas])
+    roots = np.array([hover_flap_roots(lock_number=g, flap_frequency=flap_frequency) for g in gammas])
     return roots, _damping_ratios(roots, np.array([[0, 1]]))[:, 0]
 
 
@@ -61,7 +61,7 @@ def _rigid(gammas, flap_frequency):
 def _hover_sweep(n_modes):
     """The γ sweep of the loci for ``n_modes`` (read-only arrays: they are shared between frames)."""
     rotor = _rotor()
-    sweep = hover_stability(rotor, HOVER_SWEEP, n_modes=n_modes)
+    sweep = hover_stability(rotor, lock_numbers=HOVER_SWEEP, n_modes=n_modes)
     pairs = _mode_pairs(sweep.roots[0])
     zeta = _damping_ratios(sweep.roots, pairs)
     rigid_roots, rigid_zeta = _rigid(HOVER_SWEEP, rotor.flap_frequency)
@@ -100,7 +100,7 @@ def hover_stability_explorer(fig, *, lock_number, n_modes=1):
     n_modes = _v.bounded_int(n_modes, "n_modes", 1, HOVER_MAX_MODES, why="the view holds five modes")
     rotor = _rotor()
     loci, zeta, rigid_loci, rigid_zeta = _hover_sweep(n_modes)
-    path = hover_stability(rotor, np.linspace(0.0, gamma, max(2, int(np.ceil(gamma / HOVER_STEP)) + 1)),
+    path = hover_stability(rotor, lock_numbers=np.linspace(0.0, gamma, max(2, int(np.ceil(gamma / HOVER_STEP)) + 1)),
                            n_modes=n_modes)
     roots = path.roots[-1]
     first = float(_damping_ratios(roots, _mode_pairs(path.roots[0]))[0])
@@ -130,7 +130,7 @@ def forward_flight_explorer(fig, *, advance_ratio, collective, cyclic_sin, inflo
 
     :func:`rotorlib.rotor.forward_flight_response` of the stand-in rotor (:func:`rotorlib.examples.hingeless_rotor`)
     with three modes, for a :class:`~rotorlib.examples.FlightCase` of the given μ, θ0 and θ1s and the fixed
-    twist -8°, θ1c = 1.8° and shaft tilt -3.9° (:data:`FLIGHT_CONTROLS`). Left, the tip deflection w(R, ψ)/R
+    twist -8°, θ1c = 1.8° and disk angle 3.9° forward (:data:`FLIGHT_CONTROLS`). Left, the tip deflection w(R, ψ)/R
     over ψ in degrees in a fixed view (-0.05 to 0.15, so that frames compare); right, the amplitudes of its
     harmonics 0 to 6/rev (:meth:`~rotorlib.rotor.ForwardFlightResponse.harmonics`; log scale). The title gives
     C_T/σ and the mean inflow λ. Controls with no positive thrust (momentum theory has no inflow for them), or
@@ -171,7 +171,7 @@ def forward_flight_explorer(fig, *, advance_ratio, collective, cyclic_sin, inflo
         return plotting.forward_flight_frame(fig, None, None, None, message=reason, title=f"{controls}: no solution",
                                     **views)
     psi = np.linspace(0.0, 2.0 * np.pi, 361)
-    mean, cos, sin = result.harmonics(FLIGHT_HARMONICS)
+    mean, cos, sin = result.harmonics(n_harmonics=FLIGHT_HARMONICS)
     amplitudes = np.concatenate([[abs(mean)], np.hypot(cos, sin)])
     title = f"{controls}: C_T/σ = {result.thrust_per_solidity:.4f}, λ = {result.inflow:.4f}"
     return plotting.forward_flight_frame(fig, psi, result.evaluate(psi), amplitudes, title=title, **views)

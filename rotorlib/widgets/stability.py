@@ -174,7 +174,7 @@ def flap_stability_explorer(fig, *, lock_number, advance_ratio, flap_frequency=1
     verdict = "stable" if result.is_stable else "not stable"
     title = (f"γ = {blade.lock_number:g}, μ = {blade.advance_ratio:g}, ν = {blade.flap_frequency:g}: "
              f"max |Λ| = {largest:.4g}, {verdict}")
-    hover = hover_flap_roots(blade.lock_number, flap_frequency=blade.flap_frequency)
+    hover = hover_flap_roots(lock_number=blade.lock_number, flap_frequency=blade.flap_frequency)
     hover = hover.real + 1j * ((hover.imag + 0.5) % 1.0 - 0.5)       # folded into the principal band
     xlim, ylim = FLAP_EXPONENT_VIEW
     return plotting.floquet_exponent_frame(fig, result.exponents, psi, beta, period=2.0 * np.pi, marks=hover, band=0.5,

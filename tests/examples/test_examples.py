@@ -65,7 +65,7 @@ def test_bo105_dimensions_and_what_they_imply():
     assert abs(bo.mass_per_length - 695.1 / 118.370771) < 1e-6
     assert abs(bo.flap_frequency - np.sqrt(1 + 113330 / (231.7 * 44.4**2))) < 1e-15
     # EI = m Ω² R⁴/λ² inverts λ = Ω sqrt(m R⁴/EI)
-    ei = bo.flexural_stiffness(6.9)
+    ei = bo.flexural_stiffness(speed=6.9)
     assert abs(44.4 * np.sqrt(bo.mass_per_length * 4.91**4 / ei) - 6.9) < 1e-12
     with pytest.raises(dataclasses.FrozenInstanceError):
         bo.radius_m = 5.0
@@ -83,7 +83,7 @@ def test_bad_dimensions_named(change, word):
     with pytest.raises(ValueError, match="air_density"):
         examples.bo105_dimensions().lock_number(air_density=0.0)
     with pytest.raises(ValueError, match="speed"):
-        examples.bo105_dimensions().flexural_stiffness(0.0)
+        examples.bo105_dimensions().flexural_stiffness(speed=0.0)
 
 
 def _kw():

@@ -39,7 +39,7 @@ def test_harmonic_balance_matches_shooting(inflow):
     blade = flap.FlappingBlade(**BLADE, inflow=lam)
     psi = np.linspace(0, 2 * np.pi, 181)
     ref = periodic_by_shooting(blade, psi)
-    hb = blade.harmonic_balance(12)
+    hb = blade.harmonic_balance(n_harmonics=12)
     assert np.max(np.abs(hb(psi) - ref)) < 1e-10
     assert hb.residual < 1e-10
 
@@ -47,15 +47,15 @@ def test_harmonic_balance_matches_shooting(inflow):
 def test_harmonic_balance_converges_geometrically():
     blade = flap.FlappingBlade(**BLADE, inflow=0.04)
     psi = np.linspace(0, 2 * np.pi, 91)
-    ref = blade.harmonic_balance(16)(psi)
-    errors = [np.max(np.abs(blade.harmonic_balance(n)(psi) - ref)) for n in (1, 2, 3, 4, 5)]
+    ref = blade.harmonic_balance(n_harmonics=16)(psi)
+    errors = [np.max(np.abs(blade.harmonic_balance(n_harmonics=n)(psi) - ref)) for n in (1, 2, 3, 4, 5)]
     assert all(b < a / 3 for a, b in itertools.pairwise(errors))
 
 
 def test_classical_coefficients_are_the_one_harmonic_balance():
     for inflow in (0.04, aero.linear_inflow(0.007, advance_ratio=0.3, disk_angle=np.radians(5))):
         blade = flap.FlappingBlade(**BLADE, inflow=inflow)
-        hb = blade.harmonic_balance(1)
+        hb = blade.harmonic_balance(n_harmonics=1)
         b0, b1c, b1s = blade.classical_coefficients()
         assert (b0, b1c, b1s) == pytest.approx((hb.mean, hb.cos[0], hb.sin[0]), abs=1e-14)
 
@@ -63,7 +63,7 @@ def test_classical_coefficients_are_the_one_harmonic_balance():
 def test_hover_coning_closed_form():
     # hover, nu = 1: beta0 = gamma (theta0/8 + theta_tw/10 - lambda/6), no cyclic flapping
     blade = flap.FlappingBlade(lock_number=6.0, collective=0.15, twist=-0.1, inflow=0.05)
-    hb = blade.harmonic_balance(4)
+    hb = blade.harmonic_balance(n_harmonics=4)
     assert hb.mean == pytest.approx(6.0 * (0.15 / 8 - 0.01 - 0.05 / 6), rel=1e-13)
     assert np.max(np.abs(np.concatenate([hb.cos, hb.sin]))) < 1e-15
 
@@ -74,13 +74,13 @@ def test_time_integration_reaches_the_periodic_solution():
     beta, _ = blade.integrate(psi, rtol=1e-12, atol=1e-14)
     last = psi >= 2 * np.pi * 29
     # hover-like decay e^{-gamma psi/16}: 29 revs at gamma = 8 leave e^{-91}
-    assert np.max(np.abs(beta[last] - blade.harmonic_balance(12)(psi[last]))) < 1e-9
+    assert np.max(np.abs(beta[last] - blade.harmonic_balance(n_harmonics=12)(psi[last]))) < 1e-9
 
 
 @pytest.mark.parametrize(("gamma", "nu"), [(0.0, 1.0), (8.0, 1.0), (12.0, 1.15), (20.0, 1.0)])
 def test_hover_roots_are_state_matrix_eigenvalues(gamma, nu):
     eig = np.linalg.eigvals(np.array([[0.0, 1.0], [-nu * nu, -gamma / 8]]))
-    roots = flap.hover_flap_roots(gamma, flap_frequency=nu)
+    roots = flap.hover_flap_roots(lock_number=gamma, flap_frequency=nu)
     assert np.sort_complex(roots) == pytest.approx(np.sort_complex(eig), abs=1e-14)
 
 
@@ -88,19 +88,19 @@ def test_bad_input():
     with pytest.raises(ValueError, match=r"lock_number must lie in \[0, 100\]"):
         flap.FlappingBlade(lock_number=-1.0)
     with pytest.raises(ValueError, match="flap_frequency must be positive"):
-        flap.hover_flap_roots(8.0, flap_frequency=0.0)
+        flap.hover_flap_roots(lock_number=8.0, flap_frequency=0.0)
     with pytest.raises(TypeError, match="collective must be a real scalar"):
         flap.FlappingBlade(lock_number=8.0, collective="8 deg")
     with pytest.raises(ValueError, match="inflow must be finite"):
         flap.FlappingBlade(lock_number=8.0, inflow=np.nan)
     with pytest.raises(ValueError, match=r"n_harmonics must be an integer in \[1, 200\]"):
-        flap.FlappingBlade(lock_number=8.0).harmonic_balance(0)
+        flap.FlappingBlade(lock_number=8.0).harmonic_balance(n_harmonics=0)
     with pytest.raises(ValueError, match="needs flap_frequency = 1"):
         flap.FlappingBlade(lock_number=8.0, flap_frequency=1.1).classical_coefficients()
     with pytest.raises(ValueError, match="psi must be an increasing"):
         flap.FlappingBlade(lock_number=8.0).integrate([0.0, -1.0])
     with pytest.raises(ValueError, match="no unique periodic solution"):
-        flap.FlappingBlade(lock_number=0.0, flap_frequency=1.0, collective=0.1).harmonic_balance(3)
+        flap.FlappingBlade(lock_number=0.0, flap_frequency=1.0, collective=0.1).harmonic_balance(n_harmonics=3)
 
 
 def test_flight_condition_thrust_with_flapping_matches_the_closed_form():
@@ -154,6 +154,6 @@ def test_system_is_the_flap_equation():
 def test_floquet_in_hover_gives_the_hover_roots():
     # constant coefficients: the multipliers are exp(2 pi s) for the roots s of beta'' + (gamma/8) beta' + nu^2 beta
     result = flap.FlappingBlade(lock_number=8.0, flap_frequency=1.1).floquet()
-    expected = np.exp(2 * np.pi * flap.hover_flap_roots(8.0, flap_frequency=1.1))
+    expected = np.exp(2 * np.pi * flap.hover_flap_roots(lock_number=8.0, flap_frequency=1.1))
     assert np.sort_complex(result.multipliers) == pytest.approx(np.sort_complex(expected), abs=1e-12)
     assert result.is_stable

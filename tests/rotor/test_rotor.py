@@ -19,7 +19,7 @@ def test_hinged_blade_one_mode_is_the_rigid_flap_equation():
     gammas = np.linspace(0.0, 20.0, 37)          # avoids γ = 16, the double root (error ~ sqrt(eps) there)
     result = rt.hover_stability(hinged, lock_numbers=gammas)
     # reference: the closed-form roots of β'' + (γ/8)β' + β = 0 (Johnson 1980, Eq. 9.18 in hover)
-    reference = np.array([hover_flap_roots(g) for g in gammas])
+    reference = np.array([hover_flap_roots(lock_number=g) for g in gammas])
     assert _nearest_error(result.roots, reference) < 1e-10
 
 
@@ -171,7 +171,7 @@ def test_modes_converge():
 
 
 def test_harmonics_rebuild_the_tip_response(case2):
-    mean, cos, sin = case2.harmonics(40)
+    mean, cos, sin = case2.harmonics(n_harmonics=40)
     n = np.arange(1, 41)
     rebuilt = mean + np.cos(np.outer(_FINE, n)) @ cos + np.sin(np.outer(_FINE, n)) @ sin
     assert np.max(np.abs(rebuilt - case2.evaluate(_FINE))) < 1e-10
@@ -212,7 +212,7 @@ def test_a_tapered_hinged_blade_keeps_the_rigid_hover_roots():
                     root="hinged", mass_per_length=lambda x: 2.0 - x)
     gammas = np.array([2.0, 6.0, 10.0])
     result = rt.hover_stability(tapered, lock_numbers=gammas)
-    reference = np.array([hover_flap_roots(g) for g in gammas])
+    reference = np.array([hover_flap_roots(lock_number=g) for g in gammas])
     assert _nearest_error(result.roots, reference) < 1e-10
 
 
@@ -294,7 +294,7 @@ def test_hinged_one_mode_onset_is_the_rigid_blade_onset():
     # elastic blade's first mode (finite elements, modal reduction): the same equation, the same onset
     hinged = dataclasses.replace(hingeless_rotor(), root="hinged", lock_number=8.0)
     result = rt.forward_flight_stability(hinged, advance_ratios=np.linspace(0.0, 1.6, 17), n_modes=1)
-    rigid = flap_instability_onset(8.0, flap_frequency=1.0, max_advance_ratio=1.6)
+    rigid = flap_instability_onset(lock_number=8.0, flap_frequency=1.0, max_advance_ratio=1.6)
     assert abs(result.onset_advance_ratio - rigid.parameter) < 1e-8 and result.onset.kind == rigid.kind
 
 

@@ -121,7 +121,7 @@ def test_constant_coefficients_multipliers():
 def test_hover_flap_exponents_match_roots():
     system = FlappingBlade(lock_number=8.0).system()
     r = st.floquet(system)
-    roots = hover_flap_roots(8.0)  # reference: closed-form hover roots
+    roots = hover_flap_roots(lock_number=8.0)  # reference: closed-form hover roots
     step = 2 * np.pi / r.period  # the imaginary part is defined modulo 2π/T
     for root in roots:
         gap = r.exponents - root
@@ -243,7 +243,7 @@ def _hill_determinant(gamma, nu, mu, n_harmonics=30):
 def test_flap_onset_against_hill_determinant(gamma, nu):
     import scipy.optimize
 
-    onset = flap_instability_onset(gamma, flap_frequency=nu)
+    onset = flap_instability_onset(lock_number=gamma, flap_frequency=nu)
     assert onset.kind == "+1"
     mu = onset.parameter
     root = scipy.optimize.brentq(lambda m: _hill_determinant(gamma, nu, m), mu - 0.02, mu + 0.02, xtol=1e-13)
@@ -272,8 +272,8 @@ def test_instability_onset_closed_form_and_no_onset():
      ValueError, "step"),
     (lambda: st.instability_onset(lambda p: st.floquet(lambda s: np.array([[p]]), period=1.0), -1.0, 1.0, xtol=0.0),
      ValueError, "xtol"),
-    (lambda: flap_instability_onset(0.0), ValueError, "lock_number"),
-    (lambda: flap_instability_onset(8.0, max_advance_ratio=3.5), ValueError, "max_advance_ratio"),
+    (lambda: flap_instability_onset(lock_number=0.0), ValueError, "lock_number"),
+    (lambda: flap_instability_onset(lock_number=8.0, max_advance_ratio=3.5), ValueError, "max_advance_ratio"),
     (lambda: FlappingBlade(lock_number=8.0, advance_ratio=3.5), ValueError, "advance_ratio"),
 ])
 def test_onset_bad_input(call, exc, word):
