@@ -9,12 +9,11 @@ hover eigenvalues by continuity, and the onset of instability located by
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from .. import _validation as _v
 from .. import plotting
 from ..aero import blade_forcing
-from ..stability import eigen_stability, floquet, instability_onset, state_matrix
+from ..stability import eigen_stability, floquet, instability_onset, match_branches, state_matrix
 from ._common import check_rotor
 
 __all__ = ["MAX_BRANCH_STEP", "MAX_STABILITY_MODES", "MAX_SWEEP", "MIN_MULTIPLIER_RATIO", "ForwardFlightStability",
@@ -79,19 +78,6 @@ class ForwardFlightStability:
         (Axes, Axes)
         """
         return plotting.floquet_sweep(self, ax=ax)
-
-
-def _unfold(folded, previous, slope):
-    """Each branch's next exponent: the folded exponents plus whole numbers of i/rev, assigned to the branches
-    (extrapolated by ``slope``) at least total distance."""
-    predicted = previous + slope
-    shift = np.round(predicted.imag[:, None] - folded.imag[None, :])             # (branch, exponent)
-    candidates = folded[None, :] + 1j * shift
-    distance = np.abs(candidates - predicted[:, None])
-    rows, cols = linear_sum_assignment(distance)
-    out = np.empty_like(previous)
-    out[rows] = candidates[rows, cols]
-    return out, cols, float(np.max(distance[rows, cols]))
 
 
 def forward_flight_stability(rotor, *, advance_ratios, n_modes=3):
@@ -165,7 +151,7 @@ def forward_flight_stability(rotor, *, advance_ratios, n_modes=3):
             raise ValueError(f"at μ = {mus[i]:g} a mode of this rotor (lock_number = {rotor.lock_number:g}) decays "
                              f"by {small:.1e} over one revolution, below the round-off of the transition matrix: "
                              "its exponent cannot be resolved (a lower Lock number, or fewer modes)")
-        exponents[i], order, jump = _unfold(result.exponents, previous, slope)
+        exponents[i], order, jump = match_branches(previous + slope, result.exponents, fold=1.0)
         if i and jump > MAX_BRANCH_STEP:
             raise ValueError(f"advance_ratios are too coarse to follow the branches: between μ = {mus[i - 1]:g} and "
                              f"{mus[i]:g} an exponent is {jump:.2f}/rev from its prediction (at most "

@@ -7,10 +7,11 @@ import scipy.optimize
 
 from .. import _validation as _v
 from .. import plotting
+from ..periodic import MAX_STATES
 from ._callback import call_matrix
 from .eigen import eigen_stability
 
-__all__ = ["MAX_PARAMETER_VALUES", "RootLocus", "root_locus"]
+__all__ = ["MAX_PARAMETER_VALUES", "RootLocus", "match_branches", "root_locus"]
 
 #: Most parameter values of a root locus.
 MAX_PARAMETER_VALUES = 100_000
@@ -85,7 +86,67 @@ def root_locus(build, parameter_values):
     for p in values[1:]:
         lam = np.linalg.eigvals(call_matrix(build, p, "build", "p", first.shape)).astype(complex)
         guess = rows[-1] if len(rows) < 2 else 2.0 * rows[-1] - rows[-2]
-        cost = np.abs(guess[:, None] - lam[None, :])
-        _, col = scipy.optimize.linear_sum_assignment(cost)
-        rows.append(lam[col])
+        rows.append(match_branches(guess, lam)[0])
     return RootLocus(parameter_values=values, eigenvalues=np.array(rows))
+
+
+def match_branches(predicted, candidates, *, fold=None):
+    r"""Assign ``candidates`` to the branches whose next values were ``predicted``, at least total distance.
+
+    The one continuation step of the library (root loci, Floquet exponents along a parameter): the
+    assignment minimises :math:`\sum_i |c_{j(i)} - \hat\lambda_i|` (``scipy.optimize.linear_sum_assignment``),
+    so branches that cross keep their identity where sorting would swap them. With ``fold`` = ω, each
+    candidate stands for the whole family :math:`c + ik\omega` (Floquet exponents are defined modulo
+    :math:`i\,2\pi/T`, §4.4) and the member nearest its branch's prediction is taken.
+
+    Parameters
+    ----------
+    predicted : array_like, complex, shape (n,)
+        The branches' predicted next values (e.g. extrapolated from the last two).
+    candidates : array_like, complex, shape (n,)
+        The values found at the next parameter, in any order.
+    fold : float, optional
+        ω > 0: candidates are defined modulo iω. None: taken as they are.
+
+    Returns
+    -------
+    values : ndarray, complex, shape (n,)
+        Each branch's next value (a candidate, shifted by a whole number of iω when ``fold`` is given).
+    order : ndarray of int, shape (n,)
+        ``values[i]`` comes from ``candidates[order[i]]``.
+    distance : float
+        The largest distance of a value from its prediction (a step too coarse to follow shows here).
+
+    Examples
+    --------
+    >>> values, order, _ = match_branches([1.0, 2.0], [2.1, 0.9])
+    >>> order.tolist()
+    [1, 0]
+    >>> match_branches([0.1 + 0.95j], [0.1 - 0.05j], fold=1.0)[0].round(12).tolist()
+    [(0.1+0.95j)]
+    """
+    predicted, candidates = _branch_values(predicted, "predicted"), _branch_values(candidates, "candidates")
+    if candidates.shape != predicted.shape:
+        raise ValueError(f"candidates must hold one value per branch: {predicted.size} predicted, got "
+                         f"{candidates.size} candidates")
+    if fold is None:
+        options = np.broadcast_to(candidates[None, :], (predicted.size, candidates.size))
+    else:
+        fold = _v.positive(_v.finite_scalar(fold, "fold"), "fold")
+        options = candidates[None, :] + 1j * fold * np.round((predicted.imag[:, None] - candidates.imag[None, :])
+                                                             / fold)
+    distance = np.abs(options - predicted[:, None])
+    rows, order = scipy.optimize.linear_sum_assignment(distance)
+    return options[rows, order], order, float(np.max(distance[rows, order]))
+
+
+def _branch_values(value, name):
+    try:
+        array = np.asarray(value, dtype=complex)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be numbers (real or complex), got {_v.describe(value)}") from None
+    if array.ndim != 1 or array.size == 0 or array.size > MAX_STATES:
+        raise ValueError(f"{name} must be a 1-D array of 1 to {MAX_STATES} values, got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (no NaN or infinity)")
+    return array

@@ -53,6 +53,8 @@ ENTRIES = [
     Entry(st.state_matrix, dict(mass=_M, damping=_C, stiffness=_K)),
     Entry(st.eigen_stability, dict(state=_A)),
     Entry(st.root_locus, dict(build=_build, parameter_values=np.linspace(0.0, 3.0, 5))),
+    Entry(st.match_branches, dict(predicted=np.array([1.0 + 0.4j, -0.2 + 0.9j]),
+                                  candidates=np.array([-0.1 - 0.05j, 1.1 + 0.4j]), fold=1.0)),
     Entry(st.floquet, dict(system=_mathieu, period=np.pi, method="magnus", n_steps=16),
           counts=("n_steps",), costly={"n_steps": (1, 1000), "period": (1e-3, 100.0)}),
     # a tiny step is valid but means thousands of Floquet analyses

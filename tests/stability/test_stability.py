@@ -362,3 +362,23 @@ def test_period_and_n_harmonics_are_keyword_only():
         st.floquet(lambda psi: np.array([[-1.0]]), 1.0)
     with pytest.raises(TypeError):
         harmonic_balance(PeriodicSystem(1.0, 0.5, 1.0, 1.0), 3)
+
+
+def test_match_branches_keeps_crossing_branches_and_unfolds_exponents():
+    """Two lines λ = ±(p - 1) cross at p = 1: sorting swaps them there, matching by prediction does not.
+    A Floquet exponent found at -0.05i (folded into one strip of width 1/rev) belongs to the branch predicted
+    at 0.95i: the family c + ik contains it (the reference is the unfolded value itself, 0.1 + 0.95i)."""
+    p = np.linspace(0.0, 2.0, 21)
+    exact = np.stack([p - 1.0, 1.0 - p], axis=1).astype(complex)
+    rows = [exact[0], exact[1]]
+    for k in range(2, p.size):
+        rows.append(st.match_branches(2 * rows[-1] - rows[-2], exact[k][::-1])[0])
+    assert np.allclose(np.array(rows), exact, atol=1e-14)
+    assert not np.allclose(np.sort(exact.real, axis=1), exact.real)     # sorting would have swapped them
+    values, order, distance = st.match_branches([0.1 + 0.95j, 0.3 - 0.2j], [0.3 - 0.2j, 0.1 - 0.05j], fold=1.0)
+    assert np.allclose(values, [0.1 + 0.95j, 0.3 - 0.2j], atol=1e-14) and order.tolist() == [1, 0]
+    assert distance < 1e-14
+    with pytest.raises(ValueError, match="candidates must hold one value per branch"):
+        st.match_branches([1.0, 2.0], [1.0])
+    with pytest.raises(ValueError, match="fold must be positive"):
+        st.match_branches([1.0], [1.0], fold=0.0)
