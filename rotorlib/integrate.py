@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _validation as _v
+from . import plotting
 from .periodic import as_system
 
 __all__ = ["MAX_STEPS", "RK4Result", "rk4", "rk4_system"]
@@ -72,6 +73,27 @@ class RK4Result:
     last_step: float
     n_steps: int
     nfev: int
+
+    def plot(self, ax=None, *, labels=None):
+        """Plot every state component against t, one curve each.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            The Axes to draw on; a new figure's Axes when None.
+        labels : sequence of str, optional
+            One legend entry per state component (default ``y[0]``, ``y[1]``, ...).
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        names = [f"y[{k}]" for k in range(self.y.shape[0])] if labels is None else labels
+        if isinstance(names, str) or not isinstance(names, (list, tuple)) or len(names) != self.y.shape[0] \
+                or not all(isinstance(n, str) for n in names):
+            raise ValueError(f"labels must be {self.y.shape[0]} strings, one per state component, got {labels!r}")
+        return plotting.time_response(self.t, dict(zip(names, self.y, strict=True)), ax=ax, xlabel="t",
+                                      ylabel="state y")
 
 
 class _NonFinite(ValueError):

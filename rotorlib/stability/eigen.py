@@ -58,9 +58,12 @@ class EigenStability:
         ----------
         ax : matplotlib Axes, optional
             The Axes to draw on; a new figure's Axes when None.
+
+        Returns
+        -------
+        matplotlib Axes
         """
         return plotting.eigenvalue_plane(self, ax=ax)
-
 
 
 def _sorted(eigenvalues):

@@ -81,9 +81,12 @@ class FloquetResult:
         ----------
         ax : matplotlib Axes, optional
             The Axes to draw on; a new figure's Axes when None.
+
+        Returns
+        -------
+        matplotlib Axes
         """
         return plotting.floquet_multipliers(self, ax=ax)
-
 
 
 def _resolve(system, period):

@@ -39,9 +39,12 @@ class RootLocus:
         ----------
         ax : matplotlib Axes, optional
             The Axes to draw on; a new figure's Axes when None.
+
+        Returns
+        -------
+        matplotlib Axes
         """
         return plotting.root_locus_plot(self, ax=ax)
-
 
 
 def root_locus(build, parameter_values):

@@ -1,6 +1,7 @@
 """Registry entries: rotorlib.integrate (fixed-step RK4, book Section 3.9) and its result record."""
 
 import numpy as np
+from matplotlib.figure import Figure
 from registry import Entry
 
 from rotorlib.integrate import rk4, rk4_system
@@ -8,6 +9,7 @@ from rotorlib.periodic import PeriodicSystem
 from rotorlib.results import RK4Result
 
 _RECORD = "a record: stores computed values"
+_AX = Figure(figsize=(2.0, 1.5)).add_subplot()
 
 
 def _decay(t, y):
@@ -27,4 +29,6 @@ ENTRIES = [
           counts=("save_every",), costly={"step": (1e-3, np.inf), "t_end": (0.0, 100.0)}),
     Entry(RK4Result, dict(t=None, y=None, step=None, last_step=None, n_steps=None, nfev=None),
           skip=dict.fromkeys(("t", "y", "step", "last_step", "n_steps", "nfev"), _RECORD)),
+    Entry(RK4Result.plot, dict(ax=_AX, labels=["x", "v"]), skip={"ax": "a matplotlib Axes"}, draws=True,
+          call=lambda **kw: (_AX.cla(), rk4(_decay, [0.0, 1.0], np.array([1.0, 0.0]), step=0.25).plot(**kw))[1]),
 ]

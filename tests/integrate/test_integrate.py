@@ -286,3 +286,15 @@ def test_a_fun_that_reuses_its_output_buffer_is_safe():
 
     out = rk4(fun, (0.0, 1.0), 1.0, step=0.1)
     assert out.y[0, -1] == pytest.approx(np.exp(-1.0), rel=1e-6)   # RK4 error at h = 0.1: ~3e-7
+
+
+def test_rk4_result_plot_draws_each_component_against_t():
+    from matplotlib.figure import Figure
+
+    result = rk4(lambda t, y: np.array([y[1], -y[0]]), (0.0, 2.0), np.array([1.0, 0.0]), step=0.1)
+    ax = result.plot(Figure().add_subplot(), labels=["q", "q'"])
+    lines = [line for line in ax.get_lines() if not line.get_label().startswith("_")]
+    assert [line.get_label() for line in lines] == ["q", "q'"]
+    assert np.array_equal(lines[1].get_ydata(), result.y[1]) and np.array_equal(lines[0].get_xdata(), result.t)
+    with pytest.raises(ValueError, match="labels must be 2 strings"):
+        result.plot(labels=["q"])
