@@ -83,14 +83,40 @@ def _autodata(module, attr, obj):
     return "\n".join(lines)
 
 
+def _home(obj):
+    """The area (``rotorlib.<area>``) whose code defines a class or function; None for anything else."""
+    module = getattr(obj, "__module__", None) if (inspect.isclass(obj) or inspect.isfunction(obj)) else None
+    parts = (module or "").split(".")
+    public = len(parts) > 1 and parts[0] == "rotorlib" and not parts[1].startswith("_")
+    return parts[1] if public else None     # a private module's names are documented where they are exported
+
+
+def _defined(obj):
+    """The dotted name under which its home page documents ``obj`` (its area's public path)."""
+    area = importlib.import_module(f"rotorlib.{_home(obj)}")
+    return f"rotorlib.{_home(obj)}.{obj.__name__}" if getattr(area, obj.__name__, None) is obj \
+        else f"{obj.__module__}.{obj.__qualname__}"
+
+
 def module_page(name):
     """The Markdown text of ``book/api/<name>.md``."""
     _package()
     top = importlib.import_module(f"rotorlib.{name}")
     modules = _submodules(top)
     exported = {id(getattr(top, a)) for a in getattr(top, "__all__", ())}
+    # a class or function re-exported from another area (``results`` is all of them) is documented on its
+    # home page only, and listed here as a link: two descriptions of one object are a Sphinx warning
+    foreign = [a for a in getattr(top, "__all__", ()) if _home(getattr(top, a)) not in (None, name)]
     automodule = f".. automodule:: rotorlib.{name}\n   :members:\n   :special-members: __call__"
+    if foreign:
+        automodule += "\n   :exclude-members: " + ", ".join(foreign)
     parts = [f"# rotorlib.{name}\n", "```{eval-rst}\n" + automodule + "\n```\n"]
+    if foreign:
+        links = [f"- {{py:{'class' if inspect.isclass(getattr(top, a)) else 'func'}}}`rotorlib.{name}.{a} "
+                 f"<{_defined(getattr(top, a))}>`" for a in foreign]
+        parts.append("## Re-exported here\n")
+        parts.append(f"Importable from `rotorlib.{name}`; each is documented beside the code that defines it.\n")
+        parts.append("\n".join(links) + "\n")
     extra, constants = [], []
     for attr in getattr(top, "__all__", ()):
         obj = getattr(top, attr)
