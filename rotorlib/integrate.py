@@ -90,8 +90,9 @@ class RK4Result:
         """
         names = [f"y[{k}]" for k in range(self.y.shape[0])] if labels is None else labels
         if isinstance(names, str) or not isinstance(names, (list, tuple)) or len(names) != self.y.shape[0] \
-                or not all(isinstance(n, str) for n in names):
-            raise ValueError(f"labels must be {self.y.shape[0]} strings, one per state component, got {labels!r}")
+                or not all(isinstance(n, str) for n in names) or len(set(names)) != len(names):
+            raise ValueError(f"labels must be {self.y.shape[0]} different strings, one per state component, got "
+                             f"{labels!r}")
         return plotting.time_response(self.t, dict(zip(names, self.y, strict=True)), ax=ax, xlabel="t",
                                       ylabel="state y")
 

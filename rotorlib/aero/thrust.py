@@ -105,8 +105,11 @@ def thrust_balance(blade_thrust, *, tol, max_iter, what="the controls"):
     max_iter = _v.bounded_int(max_iter, "max_iter", 2, 1000)
 
     def residual(ct):
-        thrust, value = blade_thrust(ct)
-        return float(thrust) - ct, value
+        out = blade_thrust(ct)
+        if not (isinstance(out, tuple) and len(out) == 2):
+            raise TypeError(f"blade_thrust(ct) must return a pair (thrust, value), got {_v.describe(out)}")
+        thrust = _v.finite_scalar(out[0], "blade_thrust(ct)[0] (the blade's thrust coefficient)")
+        return thrust - ct, out[1]
 
     ct_old = 0.0
     g_old, value = residual(ct_old)
@@ -118,10 +121,14 @@ def thrust_balance(blade_thrust, *, tol, max_iter, what="the controls"):
     ct = min(g_old, MAX_THRUST_COEFFICIENT)      # one fixed-point step: the thrust at the zero-thrust inflow
     while True:
         g, value = residual(ct)
-        history.append(abs(g) / abs(g + ct))
+        history.append(abs(g) / max(abs(g + ct), ct))     # relative to C_T: the blade's thrust may vanish
         if history[-1] <= tol:
             break
         if len(history) == 2 and g > 0:
+            if ct == MAX_THRUST_COEFFICIENT:
+                raise ValueError(f"the thrust balance of {what} has no root within momentum theory's range: the "
+                                 f"blade's thrust still exceeds C_T at its largest value {ct:g} "
+                                 "(MAX_THRUST_COEFFICIENT); lower the collective")
             raise ValueError(f"the thrust balance of {what} has no root below thrust_coefficient = {ct:g}: there "
                              "the thrust does not fall as the inflow grows")
         if len(history) >= max_iter:

@@ -72,7 +72,8 @@ def axial_per_speed2(mass, nodes, hub_offset, xq):
     return integral(xq, np.broadcast_to(b[:, None], xq.shape)) + outboard[:, None]
 
 
-def flap_inertia(mass, hub_offset, n_points=48):
-    r"""J = I_b/(m₀R³) = ∫ m/m₀ (r/R)² d(r/R) over the blade, r/R = h + (1 - h)ξ, by Gauss quadrature in ξ."""
-    xi, w = _quadrature.gauss(n_points, 0.0, 1.0)
+def flap_inertia(mass, hub_offset, nodes, n_points=24):
+    r"""J = I_b/(m₀R³) = ∫ m/m₀ (r/R)² d(r/R) over the blade, r/R = h + (1 - h)ξ, by Gauss quadrature in ξ on
+    each element (``nodes``, the stations among them: data given at stations is integrated exactly)."""
+    xi, w = _quadrature.over_elements(nodes, n_points)
     return (1.0 - hub_offset) * float(np.sum(w * mass(xi) * (hub_offset + (1.0 - hub_offset) * xi) ** 2))

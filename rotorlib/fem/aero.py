@@ -345,6 +345,9 @@ def modal_basis(beam, *, speed, n_modes):
     if not isinstance(beam, RotatingBeam):
         raise TypeError(f"beam must be a RotatingBeam, got {type(beam).__name__}")
     speed = _v.beam_speed(speed)
+    if speed == 0:
+        raise ValueError("speed must be positive for a modal basis: the aerodynamic loads scale with λ², so at "
+                         "speed = 0 the reduced mass vanishes (use RotatingBeam.modes for the non-rotating beam)")
     phi = beam.modes(speed=speed, n_modes=n_modes, points=2).vectors
     mass = speed**2 * (phi.T @ (beam.mass_matrix() @ phi))
     stiff = phi.T @ (beam.stiffness_matrix(speed=speed) @ phi)

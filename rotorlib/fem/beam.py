@@ -221,15 +221,16 @@ class RotatingBeam:
     def flap_inertia(self):
         r"""The blade's flap inertia about the rotor axis, :math:`J = I_b/(m_0R^3) = \int_e^R (m/m_0)(r/R)^2\,d(r/R)`.
 
-        With r/R = h + (1 − h)ξ (h the hub offset e/R), by 48-point Gauss quadrature in ξ; 1/3 for a uniform
-        blade without offset, :math:`(1 - h^3)/3` with one.
+        With r/R = h + (1 − h)ξ (h the hub offset e/R), by 24-point Gauss quadrature in ξ on each element, the
+        stations among their ends (so mass given at stations is integrated exactly); 1/3 for a uniform blade
+        without offset, :math:`(1 - h^3)/3` with one.
 
         Returns
         -------
         float
             J, dimensionless (I_b in units of m₀R³).
         """
-        return _properties.flap_inertia(self._m, self.hub_offset)
+        return _properties.flap_inertia(self._m, self.hub_offset, self.nodes)
 
     # -- matrices -------------------------------------------------------------------------------
     def mass_matrix(self):

@@ -59,7 +59,8 @@ class ForwardFlightResponse:
         :math:`|C_T^{blade} - C_T^{inflow}|/C_T^{blade}` after each of them.
     time_error : float
         The time elements' error indicator: the largest ``|v − dq/dψ|`` of the tip over the revolution (v and q are
-        separate unknowns, equal for the exact solution); measured 2-170 times the true error of w(R)/R.
+        separate unknowns, equal for the exact solution); measured 2-170 times the true error of w(R)/R on meshes
+        of 5 to 17 nodes, but about equal to it (0.9-1.2 times) on 3-node elements.
     model : ReducedRotorModel
         The modal blade equation with the converged inflow's loads.
     response : TimeResponse
@@ -328,7 +329,8 @@ def forward_flight_response(rotor, case, *, inflow="uniform", n_modes=5, n_eleme
     model = model_of(blade_forcing(**controls, inflow=value))
     tip = (1.0 - h) * beam.shape_values(model.modes, 1.0)
     # the time elements' own error indicator: v and dq/dψ are separate unknowns, equal for the exact solution
-    # (measured 2-170 times the true error of the tip deflection, from 1e-13 to 2e-2)
+    # (measured 2-170 times the true error of the tip deflection, from 1e-13 to 2e-2, on 5- to 17-node elements;
+    # about equal to it on 3-node ones: there an answer is flagged from a 5 % error and refused from 50 %)
     mismatch = float(np.max(np.abs(tip @ np.asarray(response.velocity_mismatch(psi)).reshape(n_modes, -1))))
     size = float(np.max(np.abs(tip @ np.asarray(response.evaluate(psi)).reshape(n_modes, -1))))
     if mismatch > TIME_ERROR_REFUSE * size:

@@ -8,7 +8,6 @@ r"""The rotor and its flight cases: the data every Chapter-5 solver takes.
 :mod:`rotorlib.examples` holds the book's rotor and cases built from these.
 """
 
-import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -91,7 +90,10 @@ class Rotor:
                                 f"{_v.describe(value)}")
         if isinstance(self.root, str):
             object.__setattr__(self, "root", str(self.root))
-        self.blade()   # validates root, flexural_stiffness and mass_per_length by building the blade once
+        # validates root, flexural_stiffness and mass_per_length by building the blade, kept for the solvers on
+        # the instance (not in a cache keyed on the fields: a callable property may read state that changes
+        # between two equal-looking rotors, and need not be hashable)
+        object.__setattr__(self, "_cache", {"blade": self.blade()})
 
     def blade(self, *, n_elements=None, order=None):
         """The blade as a :class:`rotorlib.fem.RotatingBeam` (the accurate default elements unless given).
@@ -113,7 +115,7 @@ class Rotor:
     @property
     def flap_frequency(self):
         """float: the first rotating flap frequency per rev, ω̄₁/λ (default elements)."""
-        return float(_blade(self).frequencies(speed=self.speed, n_modes=1)[0] / self.speed)
+        return float(self._cache["blade"].frequencies(speed=self.speed, n_modes=1)[0] / self.speed)
 
     def modal_basis(self, *, n_modes):
         """The blade's first ``n_modes`` rotating modes at the rotor's speed (default elements), computed once
@@ -129,12 +131,19 @@ class Rotor:
         ModalBasis
             :func:`rotorlib.fem.modal_basis` of :meth:`blade` at ``speed``.
         """
-        return _modal_basis(self, _v.bounded_int(n_modes, "n_modes", 1, MAX_MODES))
+        n_modes = _v.bounded_int(n_modes, "n_modes", 1, MAX_MODES)
+        key = ("modal_basis", n_modes)
+        if key not in self._cache:
+            beam = self._cache["blade"]
+            n_modes = _v.bounded_int(n_modes, "n_modes", 1, min(MAX_MODES, beam.n_dof),
+                                     why=f"the blade has {beam.n_dof} degrees of freedom")
+            self._cache[key] = modal_basis(beam, speed=self.speed, n_modes=n_modes)
+        return self._cache[key]
 
     @property
     def flap_inertia(self):
         """float: J = I_b/(m₀R³), the blade's flap inertia about the rotor axis (1/3 uniform, no offset)."""
-        return _blade(self).flap_inertia()
+        return self._cache["blade"].flap_inertia()
 
     def aero_scale(self, *, lock_number=None):
         r"""The aerodynamic load factor s of :func:`rotorlib.fem.reduce` for this rotor's blade, any mass
@@ -224,18 +233,3 @@ class FlightCase:
             if not abs(value) < 90:
                 raise ValueError(f"{name} must be below 90 degrees in magnitude, got {value!r}")
         return cls(advance_ratio=advance_ratio, **{k: float(np.radians(v)) for k, v in angles.items()})
-
-
-@functools.lru_cache(maxsize=64)
-def _blade(rotor):
-    """The rotor's blade with the default elements, built once (a frozen, hashable record: equal rotors share it)."""
-    return rotor.blade()
-
-
-@functools.lru_cache(maxsize=64)
-def _modal_basis(rotor, n_modes):
-    """The modal basis of one rotor and number of modes, computed once."""
-    beam = _blade(rotor)
-    n_modes = _v.bounded_int(n_modes, "n_modes", 1, min(MAX_MODES, beam.n_dof),
-                             why=f"the blade has {beam.n_dof} degrees of freedom")
-    return modal_basis(beam, speed=rotor.speed, n_modes=n_modes)

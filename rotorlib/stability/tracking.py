@@ -135,7 +135,7 @@ def match_branches(predicted, candidates, *, fold=None):
     if fold is None:
         options = np.broadcast_to(candidates[None, :], (predicted.size, candidates.size))
     else:
-        fold = _v.positive(_v.finite_scalar(fold, "fold"), "fold")
+        fold = _v.bounded(fold, "fold", 1e-9, 1e9, why="a frequency step, per unit time")
         options = candidates[None, :] + 1j * fold * np.round((predicted.imag[:, None] - candidates.imag[None, :])
                                                              / fold)
     distance = np.abs(options - predicted[:, None])

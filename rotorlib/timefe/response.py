@@ -101,7 +101,8 @@ class TimeResponse:
 
         Velocity and displacement are separate unknowns, equal (v = dq/dψ) for the exact solution; their
         mismatch between the nodes measures how well the element polynomials follow the motion (on the
-        rotor of Chapter 5, 2-170 times the true error of the tip deflection).
+        rotor of Chapter 5, 2-170 times the true error of the tip deflection with 5 to 17 nodes per element,
+        but only about equal to it with 3).
 
         Parameters
         ----------

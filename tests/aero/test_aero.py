@@ -243,3 +243,18 @@ def test_bad_input(call, error, text):
     with pytest.raises(error) as info:
         call()
     assert text in str(info.value)
+
+
+def test_thrust_balance_survives_a_vanishing_blade_thrust_and_names_a_bad_callback():
+    """C_T(blade) = 0.01 - C_T vanishes at the first secant point (C_T = 0.01): the root 0.005 (closed form)
+    is still found; a callback returning no pair, or NaN, is refused by name."""
+    from rotorlib.aero.thrust import thrust_balance
+
+    assert thrust_balance(lambda ct: (0.01 - ct, None), tol=1e-12, max_iter=20).thrust_coefficient == \
+        pytest.approx(0.005, rel=1e-12)
+    with pytest.raises(TypeError, match=r"blade_thrust\(ct\) must return a pair"):
+        thrust_balance(lambda ct: 0.01 - 0.5 * ct, tol=1e-12, max_iter=20)
+    with pytest.raises(ValueError, match=r"blade_thrust\(ct\)\[0\].*must be finite"):
+        thrust_balance(lambda ct: (float("nan"), None), tol=1e-12, max_iter=20)
+    with pytest.raises(ValueError, match="no root within momentum theory's range"):
+        thrust_balance(lambda ct: (5.0 - 2.0 * ct, None), tol=1e-12, max_iter=20)

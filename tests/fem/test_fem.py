@@ -390,3 +390,12 @@ def test_a_modal_basis_reduces_any_forcing_as_reduce_does():
         np.testing.assert_allclose(shared.modal_forcing(psi), expected, rtol=1e-14, atol=1e-14)
     with pytest.raises(ValueError, match="psi"):
         shared.modal_forcing(np.ones((2, 2)))
+
+
+def test_flap_inertia_integrates_mass_given_at_stations_exactly():
+    """m = 1 on [0, 0.5], rising linearly to 3 at the tip: J = ∫ m ξ² dξ = 1/24 + 31/48 = 0.6875 (closed form);
+    one Gauss rule over the whole blade missed the kink at the station by 4e-5."""
+    beam = fem.RotatingBeam(flexural_stiffness=1.0, mass_per_length=np.array([1.0, 1.0, 3.0]),
+                            stations=np.array([0.0, 0.5, 1.0]))
+    assert beam.flap_inertia() == pytest.approx(0.6875, rel=1e-13)
+    assert fem.RotatingBeam.uniform(hub_offset=0.1).flap_inertia() == pytest.approx((1 - 0.1**3) / 3, rel=1e-13)

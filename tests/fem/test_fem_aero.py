@@ -122,3 +122,9 @@ def test_aero_bad_input():
         fem.aero_matrices("blade", forcing)
     with pytest.raises(TypeError, match="forcing must be a BladeForcing"):
         fem.reduce(beam, 0.04, speed=6.0, n_modes=2, scale=1.0)
+
+
+def test_a_modal_basis_at_rest_is_refused_by_speed():
+    """At λ = 0 the reduced (aerodynamically scaled) mass vanishes: refused where the speed enters."""
+    with pytest.raises(ValueError, match="speed must be positive for a modal basis"):
+        fem.modal_basis(fem.RotatingBeam.uniform(), speed=0.0, n_modes=2)

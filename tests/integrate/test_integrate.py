@@ -296,5 +296,6 @@ def test_rk4_result_plot_draws_each_component_against_t():
     lines = [line for line in ax.get_lines() if not line.get_label().startswith("_")]
     assert [line.get_label() for line in lines] == ["q", "q'"]
     assert np.array_equal(lines[1].get_ydata(), result.y[1]) and np.array_equal(lines[0].get_xdata(), result.t)
-    with pytest.raises(ValueError, match="labels must be 2 strings"):
-        result.plot(labels=["q"])
+    for bad in (["q"], ["q", "q"]):        # too few; repeated (a legend keyed by label would drop a curve)
+        with pytest.raises(ValueError, match="labels must be 2 different strings"):
+            result.plot(labels=bad)

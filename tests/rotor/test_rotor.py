@@ -491,3 +491,35 @@ def test_the_disk_angle_is_the_books_shaft_angle_reversed():
     assert case.disk_angle == _CASES[1].disk_angle == np.radians(3.9)
     with pytest.raises(AttributeError):
         case.shaft_tilt = 0.1
+
+
+def test_a_rotor_keeps_its_own_blade_not_one_of_an_equal_looking_rotor():
+    """The modes are kept per rotor instance: two rotors built with one mass function that reads changed state
+    must not share a blade (a cache keyed on the fields did, and answered with the old blade), and a
+    property that cannot be hashed is accepted. Reference: the blade built afresh."""
+    state = {"m": 1.0}
+
+    def mass(x):
+        return np.full(np.shape(x), state["m"])
+
+    def make():
+        return Rotor(n_blades=4, lock_number=5.5, solidity=0.07, lift_slope=5.73, drag_coefficient=0.01, speed=7.0,
+                     mass_per_length=mass)
+
+    first = make().flap_frequency
+    state["m"] = 2.0
+    second = make()
+    fresh = second.blade().frequencies(speed=7.0, n_modes=1)[0] / 7.0
+    assert second.flap_frequency == pytest.approx(fresh, rel=1e-14) and abs(second.flap_frequency - first) > 1e-2
+
+    @dataclasses.dataclass
+    class Taper:           # an ordinary dataclass with __call__: unhashable
+        root: float
+        tip: float
+
+        def __call__(self, x):
+            return self.root + (self.tip - self.root) * np.asarray(x)
+
+    tapered = Rotor(n_blades=4, lock_number=5.5, solidity=0.07, lift_slope=5.73, drag_coefficient=0.01, speed=7.0,
+                    mass_per_length=Taper(1.0, 0.5))
+    assert tapered.modal_basis(n_modes=2) is tapered.modal_basis(n_modes=2)

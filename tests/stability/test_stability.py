@@ -380,5 +380,6 @@ def test_match_branches_keeps_crossing_branches_and_unfolds_exponents():
     assert distance < 1e-14
     with pytest.raises(ValueError, match="candidates must hold one value per branch"):
         st.match_branches([1.0, 2.0], [1.0])
-    with pytest.raises(ValueError, match="fold must be positive"):
-        st.match_branches([1.0], [1.0], fold=0.0)
+    for fold in (0.0, 1e-310):
+        with pytest.raises(ValueError, match=r"fold must lie in \[1e-09, 1e\+09\]"):
+            st.match_branches([1.0], [1.0], fold=fold)
