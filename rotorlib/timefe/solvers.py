@@ -12,7 +12,7 @@ import numpy as np
 
 from .. import _validation as _v
 from ..exceptions import ResolutionWarning
-from ..periodic import PeriodicSystem, as_system
+from ..periodic import PERIODICITY_RTOL, PeriodicSystem, as_system
 from ..stability import MAX_STATES, floquet
 from ._assembly import MAX_ENTRIES, check_size, element_matrices, march, periodic_matrix, solve
 from .element import check_nodes, reference_element
@@ -188,7 +188,7 @@ def periodic_responses(system, loads=(), *, n_elements=4, n_nodes=17, nodes="lob
         :math:`M q'' + C(\psi) q' + K(\psi) q = F(\psi)`.
     loads : sequence of callables, optional
         Further forcings, each ``load(psi)`` taking a 1-D array of m azimuths (rad) and returning shape
-        (m, n_dof).
+        (m, n_dof), periodic with the system's period (checked as the system's own forcing is).
     n_elements : int, optional
         Equal time elements over the period, 1 to 2000.
     n_nodes : int, optional
@@ -236,7 +236,12 @@ def periodic_responses(system, loads=(), *, n_elements=4, n_nodes=17, nodes="lob
             return out
         return call
 
-    return tuple(_periodic(system, n_elements, n_nodes, nodes, [checked(k, f) for k, f in enumerate(loads)]))
+    loads = [checked(k, f) for k, f in enumerate(loads)]
+    sample = system.period * _v.spread_fractions(16)       # as PeriodicSystem checks its own forcing
+    for k, load in enumerate(loads):
+        _v.repeats(f"loads[{k}](psi)", sample, load(sample), load(sample + system.period), system.period,
+                   PERIODICITY_RTOL)
+    return tuple(_periodic(system, n_elements, n_nodes, nodes, loads))
 
 
 

@@ -558,6 +558,8 @@ def test_periodic_responses_and_superpose_refuse_by_name():
     sys = PeriodicSystem(1.0, 0.2, 4.0, lambda p: np.cos(p))
     with pytest.raises(ValueError, match=r"loads\[0\]\(psi\) must return shape"):
         timefe.periodic_responses(sys, [lambda p: np.ones(p.size)])
+    with pytest.raises(ValueError, match=r"loads\[0\]\(psi\) is not periodic with period = 6\.28319"):
+        timefe.periodic_responses(sys, [lambda p: p[:, None]])          # a ramp: PeriodicSystem refuses it too
     with pytest.raises(TypeError, match="loads must be a sequence"):
         timefe.periodic_responses(sys, lambda p: p)
     a, = timefe.periodic_responses(sys, n_elements=2)
