@@ -33,6 +33,7 @@ vendor: book/tools/npm/static/.installed-from-lock
 # end, where a CI log that shows only its last lines still shows them.
 book: setup
 	@rm -rf _build/html/reports && mkdir -p _build
+	@$(BIN)/python book/tools/api_pages.py    # a new module gets its API page (and _toc.yml entry) here
 	@set -o pipefail; $(BIN)/jupyter-book build . --all --builder html -W --keep-going 2>&1 \
 	  | tee _build/book.log || { $(BIN)/python book/tools/problems.py _build/book.log; exit 1; }
 	@echo "Open _build/html/index.html in a browser."

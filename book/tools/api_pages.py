@@ -1,9 +1,9 @@
 """Write the API reference pages (``book/api/*.md``) and its table of contents from the package itself.
 
 Usage: ``python book/tools/api_pages.py`` (from the repository root; ``--check`` only reports pages that
-differ). A new module of ``rotorlib`` gets its page and its ``_toc.yml`` entry by running this once; the test
-``tests/test_pages.py::test_api_pages_are_written_by_the_tool`` fails, naming this command, while a page is
-missing or stale, so no page of the reference is written by hand.
+differ). ``make book`` runs it before every build, so a new module of ``rotorlib`` gets its page and its
+``_toc.yml`` entry without a hand edit; the test ``tests/test_pages.py::test_api_pages_are_written_by_the_tool``
+fails, naming this command, while a committed page is missing or stale.
 
 Each public module ``rotorlib.X`` gets ``book/api/X.md``: ``automodule`` over its ``__all__``; then every name
 that one of its public submodules exports and ``rotorlib.X`` does not (a function, a class, or a limit such as
