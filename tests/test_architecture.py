@@ -46,3 +46,14 @@ def test_each_rule_can_fail(tmp_path):
     assert [(m, name) for m, _, _, name in graph.private] == [("rotorlib.b", "_hidden")]
     assert [(m, e) for m, _, e in graph.reach] == [("rotorlib.d", "beam._m")]
     assert architecture.long_modules(graph) == [("rotorlib.sub.c", 502)]
+
+
+def test_the_tests_mirror_the_package():
+    """Each public area of rotorlib has its tests in tests/<area>/ (found there, not listed anywhere)."""
+    from pathlib import Path
+
+    import rotorlib
+
+    tests = Path(__file__).resolve().parent
+    missing = [area for area in rotorlib._SUBMODULES if not any((tests / area).glob("test_*.py"))]
+    assert missing == [], f"areas without a tests/<area>/test_*.py: {missing}"
