@@ -7,7 +7,7 @@ from .model import FlightCase, Rotor
 
 #: Largest advance ratio of :func:`forward_flight_response` (its air loads have no reverse flow).
 MAX_ADVANCE_RATIO = 0.5
-#: Largest blade slope |w'| of a response (tan 27°): beyond it the small-angle air loads do not apply.
+#: Largest blade slope ``|w'|`` of a response (tan 27°): beyond it the small-angle air loads do not apply.
 MAX_SLOPE = 0.5
 
 

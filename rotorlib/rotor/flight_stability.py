@@ -25,7 +25,7 @@ MAX_SWEEP = 2000
 MAX_STABILITY_MODES = 8
 #: A branch may move at most this far (per rev) from its extrapolated value between two samples.
 MAX_BRANCH_STEP = 0.2
-#: Smallest |multiplier| relative to the largest that one period's transition matrix resolves.
+#: Smallest ``|multiplier|`` relative to the largest that one period's transition matrix resolves.
 MIN_MULTIPLIER_RATIO = 1e-12
 
 

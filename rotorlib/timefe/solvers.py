@@ -22,11 +22,11 @@ __all__ = ["MAX_ELEMENTS", "initial_value_response", "periodic_response", "perio
 
 #: Most elements per solve.
 MAX_ELEMENTS = 2000
-#: A degree-d element follows the free motion e^{s psi} of a system while h |s| <= RESOLUTION * d. Measured on
-#: q'' + q = 0 marched over 20 elements: 6 nodes give errors 1e-2, 0.9 at h|s| = 0.5 d, 1.0 d; 17 nodes 9e-8, 5e-3,
+#: A degree-d element follows the free motion e^{s psi} of a system while h ``|s|`` <= RESOLUTION * d. Measured on
+#: q'' + q = 0 marched over 20 elements: 6 nodes give errors 1e-2, 0.9 at h ``|s|`` = 0.5 d, 1.0 d; 17 nodes 9e-8, 5e-3,
 #: and order one at 1.5 d.
 RESOLUTION = 1.0
-#: Beyond h |s| = RESOLUTION_LIMIT * d a periodic answer that also moves on a finer mesh is refused (order-one error
+#: Beyond h ``|s|`` = RESOLUTION_LIMIT * d a periodic answer that also moves on a finer mesh is refused (order-one error
 #: measured at 1.5 d with 17 nodes).
 RESOLUTION_LIMIT = 1.5
 #: A march (initial-value response) is refused when the error its elements make on the system's fastest free motion,
@@ -35,14 +35,14 @@ RESOLUTION_LIMIT = 1.5
 MARCH_REFUSE = 0.5
 MARCH_WARN = 1e-3
 #: A periodic problem whose homogeneous system has a Floquet multiplier within this distance of 1 has no unique
-#: periodic solution (resonance, or a free rigid mode): its response would be amplified ~1/|1 - Λ| > 1e8, far
+#: periodic solution (resonance, or a free rigid mode): its response would be amplified ~1/``|1 - Λ|`` > 1e8, far
 #: beyond what the discretization can vouch for. The multipliers (sixth-order Magnus, Φ to 1e-12) are computed
 #: only when the scaled time-element matrix is suspicious (reciprocal condition below RCOND_SUSPECT: healthy
 #: meshes measure 1e-6 to 1e-1, an undamped resonance on a coarse mesh 1e-5 to 1e-7).
 RESONANCE_TOLERANCE = 1e-8
 RCOND_SUSPECT = 1e-3
 #: Where the free-motion rule flags a periodic response, the answer is compared with one on twice the elements: a
-#: change beyond PERIODIC_REFUSE of the response is refused when h|s| also exceeds RESOLUTION_LIMIT x degree (the
+#: change beyond PERIODIC_REFUSE of the response is refused when h ``|s|`` also exceeds RESOLUTION_LIMIT x degree (the
 #: elements follow neither the motion nor the answer), and a change beyond PERIODIC_WARN is warned about.
 PERIODIC_REFUSE, PERIODIC_WARN = 0.5, 1e-6
 
