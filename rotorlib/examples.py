@@ -46,8 +46,12 @@ def _speed_for_flap_frequency(per_rev, root="clamped"):
     return float(brentq(excess, 1.0, 200.0, xtol=1e-13, rtol=4 * np.finfo(float).eps))
 
 
+@functools.cache
 def hingeless_rotor():
     r"""The stand-in for the book's Table 5.1: a four-bladed hingeless rotor with uniform blades.
+
+    One frozen instance, built once: every page and solver that asks for it shares its blade modes (a
+    :class:`~rotorlib.rotor.Rotor` keeps them, :meth:`~rotorlib.rotor.Rotor.modal_basis`).
 
     γ = 5.5, σ = 0.07, a = 5.73/rad, profile drag 0.01, clamped root, no hub offset; λ solved (Brent's method on
     the default finite elements, good to 1e-9) for a first rotating flap frequency of 1.189/rev, which gives
