@@ -257,23 +257,23 @@ def _floquet_book_vs_default(system, period):
     """The book's piecewise-exponential product with the pieces it needs for multipliers good to 1e-8 (from its
     measured convergence) against the default Magnus method; both against a DOP853 reference."""
     st = rl.stability
-    reference = st.floquet(system, period, method="dop853").multipliers
+    reference = st.floquet(system, period=period, method="dop853").multipliers
 
     def error(result):
         return float(np.max(np.abs(result.multipliers - reference)))
 
     pieces = np.array([256, 512, 1024, 2048])
-    errors = [error(st.floquet(system, period, method="piecewise-exponential", n_steps=int(k))) for k in pieces]
+    errors = [error(st.floquet(system, period=period, method="piecewise-exponential", n_steps=int(k))) for k in pieces]
     slope, intercept = np.polyfit(np.log(pieces), np.log(errors), 1)
     needed = math.ceil(math.exp((math.log(1e-8) - intercept) / slope))
     if not needed <= st.MAX_STEPS:
         raise RuntimeError(f"the book's method would need {needed} pieces: check the convergence fit")
 
     def candidate():
-        return st.floquet(system, period)
+        return st.floquet(system, period=period)
 
     def baseline():
-        return st.floquet(system, period, method="piecewise-exponential", n_steps=needed)
+        return st.floquet(system, period=period, method="piecewise-exponential", n_steps=needed)
 
     def check():
         return (f"multiplier error vs DOP853: default {error(candidate()):.1e} with {candidate().n_steps} Magnus "

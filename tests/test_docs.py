@@ -141,3 +141,17 @@ def test_class_documents_its_constructor(name, cls):
     covered = parameters + (_documented(doc, "Attributes") if dataclasses.is_dataclass(cls) else [])
     missing = [p for p in expected if p not in covered]
     assert not missing, f"{name}: constructor parameters not documented: {missing}"
+
+
+def test_no_docstring_lost_a_backslash_to_an_escape():
+    """``\\alpha`` in a docstring that is not raw becomes a bell and "lpha" (MathJax then fails on the API page):
+    no string of rotorlib holds a bell, backspace, vertical tab or form feed."""
+    import ast
+    from pathlib import Path
+
+    found = []
+    for path in sorted((Path(__file__).resolve().parents[1] / "rotorlib").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and set(node.value) & set("\a\b\v\f"):
+                found.append(f"{path.name}:{node.lineno}")
+    assert found == [], f"strings with escape-mangled backslashes (make them raw, r\"\"\"...): {found}"

@@ -136,7 +136,8 @@ def module_page(name):
                     constants.append(_autodata(where, attr, obj))
             else:
                 kind = "autoclass" if inspect.isclass(obj) else "autofunction"
-                extra.append(f".. {kind}:: {module.__name__}.{attr}")
+                members = "\n   :members:" if inspect.isclass(obj) else ""     # its methods, documented here only
+                extra.append(f".. {kind}:: {module.__name__}.{attr}{members}")
     if extra:
         parts.append("## Also in its submodules\n")
         parts.append("```{eval-rst}\n" + "\n\n".join(extra) + "\n```\n")

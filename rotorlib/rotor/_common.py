@@ -5,6 +5,8 @@ import numpy as np
 from .. import _validation as _v
 from .model import FlightCase, Rotor
 
+__all__ = ["MAX_ADVANCE_RATIO", "MAX_SLOPE"]
+
 #: Largest advance ratio of :func:`forward_flight_response` (its air loads have no reverse flow).
 MAX_ADVANCE_RATIO = 0.5
 #: Largest blade slope ``|w'|`` of a response (tan 27°): beyond it the small-angle air loads do not apply.

@@ -23,7 +23,7 @@ from ..timefe import MAX_ELEMENTS, MAX_NODES, NODE_PLACEMENTS, periodic_response
 from ._common import check_case, check_flight_case, check_rotor, forcing_controls, small_angles
 from .model import MAX_MODES
 
-__all__ = ["INFLOWS", "ForwardFlightResponse", "forward_flight_response"]
+__all__ = ["INFLOWS", "TIME_ERROR_REFUSE", "TIME_ERROR_WARN", "ForwardFlightResponse", "forward_flight_response"]
 
 #: Inflow models of :func:`forward_flight_response`.
 INFLOWS = ("uniform", "linear")

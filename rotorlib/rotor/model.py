@@ -168,7 +168,7 @@ class Rotor:
 
 @dataclass(frozen=True, kw_only=True)
 class FlightCase:
-    """Controls and attitude of one flight case, in rad (all keyword arguments).
+    r"""Controls and attitude of one flight case, in rad (all keyword arguments).
 
     Parameters
     ----------

@@ -19,7 +19,7 @@ from scipy.special import roots_jacobi
 from .. import _quadrature
 from .. import _validation as _v
 
-__all__ = ["MAX_NODES", "NODE_PLACEMENTS", "element_nodes", "shape_functions"]
+__all__ = ["EQUISPACED_WARN", "MAX_NODES", "NODE_PLACEMENTS", "element_nodes", "shape_functions"]
 
 #: Node placements within an element.
 NODE_PLACEMENTS = ("lobatto", "equispaced")

@@ -18,7 +18,9 @@ from ._assembly import MAX_ENTRIES, check_size, element_matrices, march, periodi
 from .element import check_nodes, reference_element
 from .response import from_states
 
-__all__ = ["MAX_ELEMENTS", "initial_value_response", "periodic_response", "periodic_responses"]
+__all__ = ["MARCH_REFUSE", "MARCH_WARN", "MAX_ELEMENTS", "PERIODIC_REFUSE", "PERIODIC_WARN", "RCOND_SUSPECT",
+           "RESOLUTION", "RESOLUTION_LIMIT", "RESONANCE_TOLERANCE", "initial_value_response", "periodic_response",
+           "periodic_responses"]
 
 #: Most elements per solve.
 MAX_ELEMENTS = 2000
@@ -40,11 +42,14 @@ MARCH_WARN = 1e-3
 #: only when the scaled time-element matrix is suspicious (reciprocal condition below RCOND_SUSPECT: healthy
 #: meshes measure 1e-6 to 1e-1, an undamped resonance on a coarse mesh 1e-5 to 1e-7).
 RESONANCE_TOLERANCE = 1e-8
+#: See RESONANCE_TOLERANCE: the reciprocal condition below which the Floquet test runs.
 RCOND_SUSPECT = 1e-3
 #: Where the free-motion rule flags a periodic response, the answer is compared with one on twice the elements: a
 #: change beyond PERIODIC_REFUSE of the response is refused when h ``|s|`` also exceeds RESOLUTION_LIMIT x degree (the
 #: elements follow neither the motion nor the answer), and a change beyond PERIODIC_WARN is warned about.
-PERIODIC_REFUSE, PERIODIC_WARN = 0.5, 1e-6
+PERIODIC_REFUSE = 0.5
+#: See PERIODIC_REFUSE: the change of a flagged periodic response beyond which it is warned about.
+PERIODIC_WARN = 1e-6
 
 
 def _resolution(system, psi, h, p):
