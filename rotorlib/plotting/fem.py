@@ -74,7 +74,7 @@ def campbell_diagram(diagram, *, ax=None, harmonics=range(1, 11)):
     ax.set_xlabel("rotor speed λ = Ω√(mL⁴/EI)")
     ax.set_ylabel("frequency ω̄ = ω√(mL⁴/EI)")
     # beside the axes, past the nP labels at the right edge: inside, the top mode would run through it
-    legend(ax=ax, bbox_to_anchor=(1.08, 1.0))
+    legend(ax=ax, where="right", bbox_to_anchor=(1.08, 1.0))   # beside the Axes, clear of its nP labels
     return ax
 
 
