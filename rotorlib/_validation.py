@@ -28,6 +28,7 @@ __all__ = [
     "callback_output",
     "callback_values",
     "choice",
+    "complex_array",
     "finite_scalar",
     "finite_scalars",
     "harmonics",
@@ -342,3 +343,23 @@ MAX_BEAM_SPEED = 1000.0
 def beam_speed(value, name="speed"):
     """λ = Ω√(m0L⁴/EI0) in [0, MAX_BEAM_SPEED], the rotor speed of a beam model."""
     return bounded(value, name, 0.0, MAX_BEAM_SPEED, why="blades run at 2-15; beyond 1000 the beam is a string")
+
+
+def complex_array(value, name, *, ndim=1, rows=None):
+    """A non-empty finite complex array of ``ndim`` dimensions (``rows`` rows), refused by name."""
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)}")
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)}") from exc
+    if array.dtype == bool or not np.issubdtype(array.dtype, np.number):
+        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)} (dtype {array.dtype})")
+    array = array.astype(complex)
+    if array.ndim != ndim or array.size == 0:
+        raise ValueError(f"{name} must be a non-empty {ndim}-D array, got shape {array.shape}")
+    if rows is not None and array.shape[0] != rows[1]:
+        raise ValueError(f"{name} must have one row per entry of {rows[0]} ({rows[1]}), got shape {array.shape}")
+    if not np.isfinite(array).all():
+        raise ValueError(f"{name} must be finite, got {describe(value)}")
+    return array

@@ -2,27 +2,7 @@
 
 import numpy as np
 
-from .._validation import describe
-
-
-def _complex_data(value, name, *, ndim=1, rows=None):
-    """Roots for a frame: a non-empty finite complex array of ``ndim`` dimensions (``rows`` rows), refused by name."""
-    if isinstance(value, (str, bytes)) or value is None:
-        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)}")
-    try:
-        array = np.asarray(value)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)}") from exc
-    if array.dtype == bool or not np.issubdtype(array.dtype, np.number):
-        raise TypeError(f"{name} must be an array of complex numbers, got {describe(value)} (dtype {array.dtype})")
-    array = array.astype(complex)
-    if array.ndim != ndim or array.size == 0:
-        raise ValueError(f"{name} must be a non-empty {ndim}-D array, got shape {array.shape}")
-    if rows is not None and array.shape[0] != rows[1]:
-        raise ValueError(f"{name} must have one row per entry of {rows[0]} ({rows[1]}), got shape {array.shape}")
-    if not np.isfinite(array).all():
-        raise ValueError(f"{name} must be finite, got {describe(value)}")
-    return array
+from .._validation import complex_array as _complex_data
 
 
 def _multipliers(value, name):

@@ -144,12 +144,7 @@ def match_branches(predicted, candidates, *, fold=None):
 
 
 def _branch_values(value, name):
-    try:
-        array = np.asarray(value, dtype=complex)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be numbers (real or complex), got {_v.describe(value)}") from None
-    if array.ndim != 1 or array.size == 0 or array.size > MAX_STATES:
+    array = _v.complex_array(value, name)
+    if array.size > MAX_STATES:
         raise ValueError(f"{name} must be a 1-D array of 1 to {MAX_STATES} values, got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite (no NaN or infinity)")
     return array

@@ -86,6 +86,16 @@ class Entry:
         return func(**{**self.kwargs, **overrides})
 
 
+def cleared(figure, draw):
+    """``draw(**kw)`` on a figure shared by many entries, its Axes cleared now and then so drawings do not pile up."""
+    def call(**kw):
+        for ax in figure.axes:
+            if len(ax.get_children()) > 200:
+                ax.cla()
+        return draw(**kw)
+    return call
+
+
 def entry_files(root=TESTS):
     """Every ``<area>/entries.py`` under ``root``, sorted by area."""
     return sorted(root.glob("*/entries.py"))

@@ -6,7 +6,7 @@ fourier_series.
 
 import numpy as np
 from matplotlib.figure import Figure
-from registry import Entry
+from registry import Entry, cleared
 
 from rotorlib import flap, results
 from rotorlib import vibration as vib
@@ -21,13 +21,7 @@ _SERIES = dict(mean=0.05, cos=np.array([0.02, -0.01]), sin=np.array([-0.03, 0.00
 
 
 def _cleared(draw):
-    """``draw(**kw)`` on the shared Axes, cleared now and then so that drawings do not pile up."""
-    def call(**kw):
-        for ax in _FIG.axes:
-            if len(ax.get_children()) > 200:
-                ax.cla()
-        return draw(**kw)
-    return call
+    return cleared(_FIG, draw)
 
 
 def _frequency_response():

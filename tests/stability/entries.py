@@ -2,7 +2,7 @@
 
 import numpy as np
 from matplotlib.figure import Figure
-from registry import Entry
+from registry import Entry, cleared
 
 from rotorlib import plotting
 from rotorlib import stability as st
@@ -28,11 +28,7 @@ def _decay(p):   # one piece: exact for a constant A, and cheap enough for thous
 
 
 def _cleared(draw):
-    def call(**kw):
-        if len(_AX.get_children()) > 200:
-            _AX.cla()
-        return draw(**kw)
-    return call
+    return cleared(_AX.figure, draw)
 
 
 def _eigen():

@@ -5,7 +5,7 @@ from functools import cache
 
 import numpy as np
 from matplotlib.figure import Figure
-from registry import Entry
+from registry import Entry, cleared
 
 from rotorlib import aero, fem, plotting, timefe
 from rotorlib.periodic import PeriodicSystem
@@ -41,13 +41,7 @@ def _model():
 
 
 def _cleared(draw):
-    """``draw(**kw)`` on the shared Axes, cleared now and then so that drawings do not pile up."""
-    def call(**kw):
-        for ax in _FIG.axes:
-            if len(ax.get_children()) > 200:
-                ax.cla()
-        return draw(**kw)
-    return call
+    return cleared(_FIG, draw)
 
 
 _FIELDS = ("psi", "displacement", "velocity", "n_elements", "n_nodes", "nodes", "periodic", "period", "edges")
